@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(Vantage VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VANTAGE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(VANTAGE_BUILD_TESTS "Build the test suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VantageTarget)   # vantage_add_library(), vantage_target_warnings()
+include(VantageShaders)  # vantage_add_shaders()
+
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(third_party)
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(VANTAGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

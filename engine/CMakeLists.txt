@@ -1,0 +1,11 @@
+# One static library per module; a module may depend only on the modules listed here
+# (docs/OVERVIEW.md explains each).
+vantage_add_library(core SOURCES core/log.cpp core/file.cpp DEPENDS glm::glm)
+vantage_add_library(asset SOURCES asset/character.cpp asset/gltf_import.cpp
+                    DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf)
+vantage_add_library(anim SOURCES anim/pose.cpp DEPENDS vantage_asset)
+vantage_add_library(gpu SOURCES gpu/context.cpp gpu/resources.cpp gpu/commands.cpp gpu/pipeline.cpp
+                    gpu/swapchain.cpp gpu/image_io.cpp
+                    DEPENDS vantage_core Vulkan::Vulkan glfw PRIVATE_DEPENDS vantage_stb)
+vantage_add_library(render SOURCES render/character_renderer.cpp render/camera.cpp render/target.cpp
+                    DEPENDS vantage_gpu vantage_anim vantage_shaders)

@@ -1,0 +1,45 @@
+#include "core/file.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace vantage {
+
+namespace fs = std::filesystem;
+
+Result<std::vector<std::uint8_t>> readFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return Error{path + ": no such file"};
+  if (fs::is_directory(st)) return Error{path + ": is a directory, expected a file"};
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return Error{path + ": cannot read (" + ec.message() + ")"};
+  if (size > kMaxFileBytes) return Error{path + ": file too large"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open for reading"};
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+    return Error{path + ": read failed"};
+  return bytes;
+}
+
+Result<std::string> resolveConfined(const std::string& baseDir, const std::string& relative) {
+  if (relative.empty()) return Error{"empty path"};
+  const fs::path rel(relative);
+  if (rel.is_absolute() || rel.has_root_name())
+    return Error{"'" + relative + "': absolute paths are not allowed in assets"};
+  std::error_code ec;
+  const fs::path base = fs::weakly_canonical(fs::absolute(baseDir.empty() ? "." : baseDir), ec);
+  if (ec) return Error{"'" + baseDir + "': cannot resolve folder"};
+  const fs::path full = fs::weakly_canonical(base / rel, ec);
+  if (ec) return Error{"'" + relative + "': cannot resolve path"};
+  // Compare component-wise: `full` must start with every component of `base`.
+  auto b = base.begin(), f = full.begin();
+  for (; b != base.end(); ++b, ++f) {
+    if (f == full.end() || *b != *f)
+      return Error{"'" + relative + "': path leads outside the asset's folder"};
+  }
+  return full.string();
+}
+
+}  // namespace vantage

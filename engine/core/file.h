@@ -1,0 +1,23 @@
+// Reading files and confining asset-relative paths to the asset's folder.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+
+namespace vantage {
+
+// Upper bound on any single file Vantage reads (assets, JSON): refuses absurd inputs early.
+inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
+
+// Reads a whole file. Errors: "PATH: no such file", "PATH: is a directory", "PATH: too large".
+Result<std::vector<std::uint8_t>> readFile(const std::string& path);
+
+// Resolves `relative` (a URI path from an asset, already percent-decoded) against `baseDir` and
+// returns the resulting path only if it stays inside `baseDir` after normalisation and symlink
+// resolution. Absolute paths, "..", and links leading outside are errors.
+Result<std::string> resolveConfined(const std::string& baseDir, const std::string& relative);
+
+}  // namespace vantage

@@ -1,0 +1,376 @@
+#include "gpu/context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+#include <GLFW/glfw3.h>
+
+#include "core/log.h"
+#include "gpu/check.h"
+
+namespace vantage::gpu {
+
+const char* resultName(VkResult result) {
+  switch (result) {
+#define VANTAGE_CASE(x) \
+  case x:               \
+    return #x;
+    VANTAGE_CASE(VK_SUCCESS)
+    VANTAGE_CASE(VK_NOT_READY)
+    VANTAGE_CASE(VK_TIMEOUT)
+    VANTAGE_CASE(VK_INCOMPLETE)
+    VANTAGE_CASE(VK_SUBOPTIMAL_KHR)
+    VANTAGE_CASE(VK_ERROR_OUT_OF_HOST_MEMORY)
+    VANTAGE_CASE(VK_ERROR_OUT_OF_DEVICE_MEMORY)
+    VANTAGE_CASE(VK_ERROR_INITIALIZATION_FAILED)
+    VANTAGE_CASE(VK_ERROR_DEVICE_LOST)
+    VANTAGE_CASE(VK_ERROR_MEMORY_MAP_FAILED)
+    VANTAGE_CASE(VK_ERROR_LAYER_NOT_PRESENT)
+    VANTAGE_CASE(VK_ERROR_EXTENSION_NOT_PRESENT)
+    VANTAGE_CASE(VK_ERROR_FEATURE_NOT_PRESENT)
+    VANTAGE_CASE(VK_ERROR_INCOMPATIBLE_DRIVER)
+    VANTAGE_CASE(VK_ERROR_TOO_MANY_OBJECTS)
+    VANTAGE_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
+    VANTAGE_CASE(VK_ERROR_SURFACE_LOST_KHR)
+    VANTAGE_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
+    VANTAGE_CASE(VK_ERROR_OUT_OF_DATE_KHR)
+#undef VANTAGE_CASE
+    default:
+      return "VK_ERROR_(unknown)";
+  }
+}
+
+void vulkanFailure(VkResult result, const char* call, const char* file, int line) {
+  std::fprintf(stderr, "%s:%d: %s failed: %s\n", file, line, call, resultName(result));
+  std::abort();
+}
+
+namespace {
+
+bool hasLayer(const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateInstanceLayerProperties(&count, nullptr);
+  std::vector<VkLayerProperties> layers(count);
+  vkEnumerateInstanceLayerProperties(&count, layers.data());
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const VkLayerProperties& l) { return !std::strcmp(l.layerName, name); });
+}
+
+bool hasInstanceExtension(const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> exts(count);
+  vkEnumerateInstanceExtensionProperties(nullptr, &count, exts.data());
+  return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
+    return !std::strcmp(e.extensionName, name);
+  });
+}
+
+const char* typeName(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+    default: return "other";
+  }
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+DeviceInfo describe(VkPhysicalDevice physical) {
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+  vkGetPhysicalDeviceProperties2(physical, &props);
+  DeviceInfo info;
+  info.name = props.properties.deviceName;
+  info.driverName = driver.driverName;
+  info.driverVersion = driver.driverInfo[0] ? driver.driverInfo : std::to_string(props.properties.driverVersion);
+  info.apiVersion = props.properties.apiVersion;
+  info.type = props.properties.deviceType;
+  return info;
+}
+
+// Ranks devices for automatic choice: real GPUs first, then the CPU driver.
+int rank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+  }
+}
+
+Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, std::string selector) {
+  std::uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  if (devices.empty()) return Error{"no Vulkan device found (install mesa-vulkan-drivers)"};
+  // Only devices that offer Vulkan 1.3 qualify.
+  std::vector<VkPhysicalDevice> usable;
+  for (VkPhysicalDevice d : devices)
+    if (describe(d).apiVersion >= VK_API_VERSION_1_3) usable.push_back(d);
+  if (usable.empty()) return Error{"no Vulkan 1.3 device found"};
+
+  if (selector.empty()) {
+    if (const char* env = std::getenv("VANTAGE_DEVICE")) selector = env;
+  }
+  if (selector.empty()) {
+    return *std::min_element(usable.begin(), usable.end(), [](auto a, auto b) {
+      return rank(describe(a).type) < rank(describe(b).type);
+    });
+  }
+  const bool numeric = std::all_of(selector.begin(), selector.end(), ::isdigit);
+  if (numeric) {
+    const unsigned long index = std::strtoul(selector.c_str(), nullptr, 10);
+    if (index >= usable.size())
+      return Error{"--device " + selector + ": only " + std::to_string(usable.size()) +
+                   " Vulkan 1.3 device(s) present"};
+    return usable[index];
+  }
+  for (VkPhysicalDevice d : usable)
+    if (lower(describe(d).name).find(lower(selector)) != std::string::npos) return d;
+  return Error{"--device " + selector + ": no Vulkan 1.3 device name contains it"};
+}
+
+}  // namespace
+
+Result<std::vector<std::string>> listDevices() {
+  ContextOptions none;
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.apiVersion = VK_API_VERSION_1_3;
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  VkInstance instance = VK_NULL_HANDLE;
+  if (vkCreateInstance(&ici, nullptr, &instance) != VK_SUCCESS)
+    return Error{"cannot create a Vulkan instance"};
+  std::uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  std::vector<std::string> out;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const DeviceInfo info = describe(devices[i]);
+    out.push_back(std::to_string(i) + ": " + info.name + " (" + typeName(info.type) + ", " +
+                  info.driverVersion + ")");
+  }
+  vkDestroyInstance(instance, nullptr);
+  return out;
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                  VkDebugUtilsMessageTypeFlagsEXT /*types*/,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                  void* user) {
+  auto* self = static_cast<Context*>(user);
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    static std::mutex mutex;
+    std::lock_guard<std::mutex> lock(mutex);
+    self->validationMessages_.fetch_add(1);
+    self->lastMessage_ = data->pMessage ? data->pMessage : "(no message)";
+    std::fprintf(stderr, "vulkan validation %s: %s\n",
+                 severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
+                 self->lastMessage_.c_str());
+  }
+  return VK_FALSE;
+}
+
+std::string Context::lastValidationMessage() const { return lastMessage_; }
+
+Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
+  std::unique_ptr<Context> ctx(new Context());
+  const bool validation = options.validation || options.syncValidation;
+
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  if (validation) {
+    if (!hasLayer("VK_LAYER_KHRONOS_validation"))
+      return Error{"validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                   "(install vulkan-validationlayers)"};
+    layers.push_back("VK_LAYER_KHRONOS_validation");
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+  if (options.presentation) {
+    std::uint32_t n = 0;
+    const char** glfwExts = glfwGetRequiredInstanceExtensions(&n);
+    if (!glfwExts) return Error{"the window system offers no Vulkan surface support"};
+    extensions.insert(extensions.end(), glfwExts, glfwExts + n);
+  }
+  VkInstanceCreateFlags flags = 0;
+  if (hasInstanceExtension(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME)) {
+    extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
+    flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
+  }
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "Vantage";
+  app.pEngineName = "Vantage";
+  app.apiVersion = VK_API_VERSION_1_3;
+
+  VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
+      VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                  VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                              VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                              VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messengerInfo.pfnUserCallback = &Context::onMessage;
+  messengerInfo.pUserData = ctx.get();
+
+  const VkValidationFeatureEnableEXT syncFeature =
+      VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = &syncFeature;
+  if (options.syncValidation) messengerInfo.pNext = &features;
+
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pNext = validation ? &messengerInfo : nullptr;  // also covers instance creation itself
+  ici.flags = flags;
+  ici.pApplicationInfo = &app;
+  ici.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
+  ici.ppEnabledLayerNames = layers.data();
+  ici.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+  ici.ppEnabledExtensionNames = extensions.data();
+  if (VkResult r = vkCreateInstance(&ici, nullptr, &ctx->instance_); r != VK_SUCCESS)
+    return Error{std::string("cannot create a Vulkan 1.3 instance: ") + resultName(r)};
+
+  if (validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
+    messengerInfo.pNext = nullptr;
+    VK_CHECK(create(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_));
+  }
+
+  Result<VkPhysicalDevice> physical = choosePhysicalDevice(ctx->instance_, options.device);
+  if (!physical) return physical.error();
+  ctx->physical_ = *physical;
+  ctx->info_ = describe(ctx->physical_);
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(ctx->physical_, &props);
+  ctx->limits_ = props.limits;
+  vkGetPhysicalDeviceMemoryProperties(ctx->physical_, &ctx->memory_);
+
+  // One queue family that does graphics and compute (every conformant device has one).
+  std::uint32_t familyCount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(familyCount);
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, families.data());
+  ctx->queueFamily_ = ~0u;
+  for (std::uint32_t i = 0; i < familyCount; ++i) {
+    const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+    if ((families[i].queueFlags & need) == need) {
+      ctx->queueFamily_ = i;
+      break;
+    }
+  }
+  if (ctx->queueFamily_ == ~0u) return Error{ctx->info_.name + ": no graphics+compute queue"};
+
+  // Features: Vulkan 1.2 indirect count, 1.3 dynamic rendering and synchronization2.
+  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+                                          &have13};
+  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
+  vkGetPhysicalDeviceFeatures2(ctx->physical_, &have);
+  if (!have13.dynamicRendering || !have13.synchronization2 || !have12.drawIndirectCount)
+    return Error{ctx->info_.name +
+                 ": lacks dynamicRendering, synchronization2 or drawIndirectCount"};
+
+  VkPhysicalDeviceVulkan13Features use13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  use13.dynamicRendering = VK_TRUE;
+  use13.synchronization2 = VK_TRUE;
+  use13.maintenance4 = VK_TRUE;  // required by 1.3; glslang emits LocalSizeId for vulkan1.3
+  VkPhysicalDeviceVulkan12Features use12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+                                         &use13};
+  use12.drawIndirectCount = VK_TRUE;
+  use12.scalarBlockLayout = have12.scalarBlockLayout;
+  VkPhysicalDeviceFeatures2 use{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &use12};
+  use.features.shaderSampledImageArrayDynamicIndexing =
+      have.features.shaderSampledImageArrayDynamicIndexing;
+  use.features.multiDrawIndirect = have.features.multiDrawIndirect;
+  use.features.samplerAnisotropy = have.features.samplerAnisotropy;
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = ctx->queueFamily_;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &priority;
+  std::vector<const char*> deviceExtensions;
+  if (options.presentation) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &use};
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  dci.enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensions.size());
+  dci.ppEnabledExtensionNames = deviceExtensions.data();
+  if (VkResult r = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_); r != VK_SUCCESS)
+    return Error{ctx->info_.name + ": cannot create device: " + resultName(r)};
+  vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = ctx->queueFamily_;
+  VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->oneShotPool_));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(ctx->device_, &fci, nullptr, &ctx->oneShotFence_));
+  return ctx;
+}
+
+Context::~Context() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);  // teardown only
+    vkDestroyFence(device_, oneShotFence_, nullptr);
+    vkDestroyCommandPool(device_, oneShotPool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+std::uint32_t Context::findMemoryType(std::uint32_t typeBits,
+                                      VkMemoryPropertyFlags required) const {
+  for (std::uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required)
+      return i;
+  return kNoMemoryType;
+}
+
+VkCommandBuffer Context::beginOneShot() {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = oneShotPool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cb;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cb));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cb, &bi));
+  return cb;
+}
+
+void Context::endOneShot(VkCommandBuffer cb) {
+  VK_CHECK(vkEndCommandBuffer(cb));
+  VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  cbi.commandBuffer = cb;
+  VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  si.commandBufferInfoCount = 1;
+  si.pCommandBufferInfos = &cbi;
+  VK_CHECK(vkQueueSubmit2(queue_, 1, &si, oneShotFence_));
+  VK_CHECK(vkWaitForFences(device_, 1, &oneShotFence_, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkResetFences(device_, 1, &oneShotFence_));
+  vkFreeCommandBuffers(device_, oneShotPool_, 1, &cb);
+}
+
+}  // namespace vantage::gpu

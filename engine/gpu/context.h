@@ -1,0 +1,99 @@
+// The Vulkan instance, the chosen physical device, the logical device and its one queue.
+// Picks lavapipe on machines without a GPU and a conformant GPU elsewhere; `--device` or
+// VANTAGE_DEVICE selects one by index or by a substring of its name. Validation (and
+// synchronization validation) can be switched on; every message of warning or error severity
+// is counted, so tests can demand zero. No global state: several contexts may coexist, and a
+// host application will later hand in its own instance and device.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "core/result.h"
+
+namespace vantage::gpu {
+
+struct ContextOptions {
+  // "" = automatic (VANTAGE_DEVICE if set, else the first discrete/integrated GPU, else the
+  // first device). Otherwise a device index ("0") or a case-insensitive name substring.
+  std::string device;
+  bool validation = false;      // enable VK_LAYER_KHRONOS_validation
+  bool syncValidation = false;  // also its synchronization validation (implies validation)
+  bool presentation = false;    // enable the window-system extensions (GLFW must be initialised)
+};
+
+struct DeviceInfo {
+  std::string name;
+  std::string driverName;
+  std::string driverVersion;  // driver info string, e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+  std::uint32_t apiVersion = 0;
+  VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+  bool isCpu() const { return type == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+};
+
+class Context {
+ public:
+  static Result<std::unique_ptr<Context>> create(const ContextOptions& options);
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  std::uint32_t queueFamily() const { return queueFamily_; }
+  const DeviceInfo& info() const { return info_; }
+  const VkPhysicalDeviceLimits& limits() const { return limits_; }
+
+  // Memory type index with all `required` property bits among `typeBits`; kNoMemoryType if none.
+  static constexpr std::uint32_t kNoMemoryType = ~0u;
+  std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required) const;
+
+  // Validation messages of warning or error severity seen so far (0 when validation is off).
+  std::uint32_t validationMessageCount() const { return validationMessages_.load(); }
+  // The last such message, for test failure output.
+  std::string lastValidationMessage() const;
+
+  // Records and submits one command buffer and waits for it. For uploads, readbacks and tools;
+  // never used inside a frame loop.
+  template <class F>
+  void submitAndWait(F&& record) {
+    VkCommandBuffer cb = beginOneShot();
+    record(cb);
+    endOneShot(cb);
+  }
+
+ private:
+  Context() = default;
+  VkCommandBuffer beginOneShot();
+  void endOneShot(VkCommandBuffer cb);
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                  VkDebugUtilsMessageTypeFlagsEXT types,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                  void* user);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queueFamily_ = 0;
+  DeviceInfo info_;
+  VkPhysicalDeviceLimits limits_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+  VkCommandPool oneShotPool_ = VK_NULL_HANDLE;
+  VkFence oneShotFence_ = VK_NULL_HANDLE;
+  std::atomic<std::uint32_t> validationMessages_{0};
+  std::string lastMessage_;
+};
+
+// Lists the physical devices this machine's Vulkan loader sees ("INDEX: NAME (TYPE)").
+Result<std::vector<std::string>> listDevices();
+
+}  // namespace vantage::gpu

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# One CLI test case: runs `vantage` and checks its exit code and what it prints.
+# usage: run_cli_case.sh CASE VANTAGE_BIN ASSETS_DIR TEST_DATA_DIR WORK_DIR
+set -u
+case_name=$1 vantage=$2 assets=$3 data=$4 work=$5/$1
+rm -rf "$work" && mkdir -p "$work"
+out=$work/stdout err=$work/stderr
+fig=$assets/RiggedFigure/RiggedFigure.glb
+
+fail() { echo "FAIL [$case_name]: $*"; echo "--- stdout"; cat "$out"; echo "--- stderr"; cat "$err"; exit 1; }
+
+# expect CODE PATTERN FILE -- ARGS...: exit code CODE; for code 1 stderr holds exactly one
+# "error:" line (progress lines may precede it) that matches PATTERN (extended regex) and names
+# FILE.
+expect() {
+  local code=$1 pattern=$2 file=$3; shift 4
+  "$vantage" "$@" >"$out" 2>"$err" </dev/null
+  local got=$?
+  [ "$got" -eq "$code" ] || fail "exit code $got, expected $code"
+  if [ "$code" -eq 1 ]; then
+    [ "$(grep -c '^error: ' "$err")" -eq 1 ] || fail "stderr has not exactly one error line"
+    local line; line=$(grep '^error: ' "$err")
+    [[ $line =~ $pattern ]] || fail "error line does not match /$pattern/"
+    [ -z "$file" ] || [[ $line == *"$(basename "$file")"* ]] || fail "error line does not name $file"
+  elif [ -n "$pattern" ]; then
+    grep -qE "$pattern" "$out" "$err" || fail "output does not match /$pattern/"
+  fi
+}
+
+case $case_name in
+  version) expect 0 '^vantage [0-9]+\.[0-9]+\.[0-9]+' "" -- --version ;;
+  render_png)
+    expect 0 'wrote' "" -- render "$fig" --out "$work/fig.png" --size 128x128 --time 0.5 --validation
+    head -c 8 "$work/fig.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "not a PNG" ;;
+  validate_ok) expect 0 'ok: .* vertices' "" -- validate "$assets/CesiumMan/CesiumMan.glb" ;;
+  missing_file) expect 1 'no such file' "$work/nope.glb" -- validate "$work/nope.glb" ;;
+  empty_file)
+    : >"$work/empty.glb"
+    expect 1 'empty' "$work/empty.glb" -- render "$work/empty.glb" --out "$work/x.png" ;;
+  truncated_glb)
+    head -c 20000 "$fig" >"$work/truncated.glb"
+    expect 1 'truncated|length|exceeds|short' "$work/truncated.glb" -- validate "$work/truncated.glb" ;;
+  wrong_magic)
+    { printf 'gLTF'; tail -c +5 "$fig"; } >"$work/magic.glb"
+    expect 1 'magic' "$work/magic.glb" -- validate "$work/magic.glb" ;;
+  joints_out_of_range)
+    f=$data/bad/joints_out_of_range.gltf; expect 1 'out of range' "$f" -- render "$f" --out "$work/x.png" ;;
+  skin_missing_node)
+    f=$data/bad/skin_missing_node.gltf; expect 1 'node' "$f" -- validate "$f" ;;
+  node_cycle)
+    f=$data/bad/node_cycle.gltf; expect 1 'cycle' "$f" -- validate "$f" ;;
+  uri_escape)
+    f=$data/bad/uri_escape.gltf; expect 1 'outside|absolute' "$f" -- validate "$f" ;;
+  bad_size) expect 2 '' "" -- render "$fig" --out "$work/x.png" --size 12xfoo ;;
+  unknown_option) expect 2 '' "" -- render "$fig" --out "$work/x.png" --frobnicate ;;
+  unknown_clip) expect 1 'no clip' "$fig" -- render "$fig" --out "$work/x.png" --clip Dance ;;
+  view_xvfb)
+    # A real window on a virtual X server: 40 frames with a resize at frame 10, validation on.
+    xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$fig" --size 320x240 --frames 40 \
+      --resize-at 10 --validation >"$out" 2>"$err" </dev/null || fail "exit code $?"
+    grep -qE 'presented 40 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
+      fail "no swapchain recreation after resize" ;;
+  *) echo "unknown case $case_name"; exit 2 ;;
+esac
+echo "PASS [$case_name]"

@@ -1,0 +1,197 @@
+// GPU tests on the default device (lavapipe on CI) with validation on: skinning held to the CPU
+// reference, a rendered frame that shows a lit character, frames in flight under
+// synchronization validation, and proof that the validation hook really fails a test.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "anim/pose.h"
+#include "asset/gltf_import.h"
+#include "gpu/commands.h"
+#include "gpu/resources.h"
+#include "gpu_fixture.h"
+#include "render/character_renderer.h"
+#include "render/target.h"
+
+namespace vantage {
+namespace {
+
+using test::GpuTest;
+
+std::string asset(const std::string& relative) { return std::string(VANTAGE_ASSETS_DIR) + "/" + relative; }
+
+struct Posed {
+  Pose pose;
+  std::vector<glm::mat4> palette;
+};
+
+Posed poseAt(const Character& c, std::uint32_t clip, float t) {
+  Posed p{restPose(c), std::vector<glm::mat4>(c.palette.size())};
+  if (clip != kNoIndex) sampleClip(c, c.clips[clip], t, p.pose);
+  std::vector<glm::mat4> model(c.nodes.size());
+  computeModelMatrices(c, p.pose, model);
+  computeSkinPalette(c, model, p.palette);
+  return p;
+}
+
+// Largest |gpu - cpu| over all vertex positions, relative to the character's size.
+struct SkinCase {
+  const char* file;
+  const char* clip;  // nullptr: clip 0
+};
+
+class GpuSkinning : public GpuTest, public ::testing::WithParamInterface<SkinCase> {};
+
+TEST_P(GpuSkinning, MatchesCpuReferenceAtSeveralClipTimes) {
+  auto c = importGltf(asset(GetParam().file));
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  ASSERT_FALSE(c->clips.empty());
+  const std::uint32_t clip = GetParam().clip ? c->findClip(GetParam().clip) : 0u;
+  ASSERT_NE(clip, kNoIndex);
+  render::CharacterRenderer renderer(*ctx_, *c, render::kOffscreenColorFormat,
+                                     render::kDepthFormat, 1);
+  const float duration = c->clips[clip].duration;
+  for (float fraction : {0.0f, 0.13f, 0.5f, 0.77f, 1.0f}) {
+    const float t = fraction * duration;
+    Posed p = poseAt(*c, clip, t);
+    // Exercise the morph path with non-trivial weights (clips rarely animate all of them).
+    for (std::size_t k = 0; k < p.pose.morphWeights.size(); ++k)
+      p.pose.morphWeights[k] = 0.5f + 0.5f * std::sin(float(k) + 7.0f * fraction);
+    renderer.update(0, p.palette, p.pose.morphWeights, gpu::FrameUniforms{});
+    ctx_->submitAndWait([&](VkCommandBuffer cb) { renderer.recordSkin(cb, 0); });
+    const std::vector<gpu::SkinnedVertex> gpuVerts = renderer.readSkinned(0);
+    std::vector<SkinnedVertex> cpuVerts(c->vertices.size());
+    skinVertices(*c, p.pose, p.palette, cpuVerts);
+    ASSERT_EQ(gpuVerts.size(), cpuVerts.size());
+    float scale = 1.0f, worst = 0.0f, worstNormal = 0.0f;
+    for (const SkinnedVertex& v : cpuVerts)
+      scale = std::max(scale, std::max({std::abs(v.position.x), std::abs(v.position.y),
+                                        std::abs(v.position.z)}));
+    for (std::size_t i = 0; i < cpuVerts.size(); ++i) {
+      worst = std::max(worst, glm::length(glm::vec3(gpuVerts[i].position) - cpuVerts[i].position));
+      worstNormal =
+          std::max(worstNormal, glm::length(glm::vec3(gpuVerts[i].normal) - cpuVerts[i].normal));
+    }
+    EXPECT_LE(worst / scale, 1e-4f) << GetParam().file << " t=" << t;
+    EXPECT_LE(worstNormal, 1e-4f) << GetParam().file << " t=" << t;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedCharacters, GpuSkinning,
+                         ::testing::Values(SkinCase{"RiggedFigure/RiggedFigure.glb", nullptr},
+                                           SkinCase{"CesiumMan/CesiumMan.glb", nullptr},
+                                           SkinCase{"RobotExpressive/RobotExpressive.glb", "Wave"},
+                                           SkinCase{"Fox/Fox.glb", nullptr},
+                                           SkinCase{"SimpleSkin/SimpleSkin.gltf", nullptr}),
+                         [](const auto& param) {
+                           std::string name = param.param.file;
+                           return name.substr(0, name.find('/'));
+                         });
+
+// Renders a character and checks the picture: the character covers a sensible part of the
+// frame, is lit (not black, not flat), and the background shows around it.
+class GpuRender : public GpuTest {};
+
+TEST_F(GpuRender, CharacterCoversFrameAndIsLit) {
+  auto c = importGltf(asset("RiggedFigure/RiggedFigure.glb"));
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  const VkExtent2D extent{256, 256};
+  render::OffscreenTarget target(*ctx_, extent);
+  render::CharacterRenderer renderer(*ctx_, *c, target.colorFormat(), render::kDepthFormat, 1);
+  Posed p = poseAt(*c, 0, 0.5f);
+  std::vector<SkinnedVertex> skinned(c->vertices.size());
+  skinVertices(*c, p.pose, p.palette, skinned);
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& v : skinned) {
+    lo = glm::min(lo, v.position);
+    hi = glm::max(hi, v.position);
+  }
+  const render::Camera camera = render::frameBox(lo, hi, 1.0f);
+  renderer.update(0, p.palette, p.pose.morphWeights,
+                  render::makeFrameUniforms(camera, 1.0f, render::Lighting{}));
+  const glm::vec4 clear(0.0f, 0.0f, 1.0f, 1.0f);  // pure blue: easy to tell apart
+  ctx_->submitAndWait([&](VkCommandBuffer cb) {
+    renderer.recordSkin(cb, 0);
+    target.begin(cb, clear);
+    renderer.recordDraw(cb, 0, glm::mat4(1.0f));
+    target.endAndCopy(cb);
+  });
+  const std::vector<std::uint8_t> px = target.pixels();
+  std::size_t covered = 0;
+  double lumaSum = 0.0, lumaSq = 0.0;
+  for (std::size_t i = 0; i < px.size(); i += 4) {
+    const bool background = px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255;
+    if (background) continue;
+    ++covered;
+    const double luma = 0.3 * px[i] + 0.59 * px[i + 1] + 0.11 * px[i + 2];
+    lumaSum += luma;
+    lumaSq += luma * luma;
+  }
+  const double total = double(extent.width) * extent.height;
+  EXPECT_GT(covered / total, 0.05);  // a framed humanoid covers well over 5 % ...
+  EXPECT_LT(covered / total, 0.6);   // ... and leaves background around it
+  ASSERT_GT(covered, 0u);
+  const double mean = lumaSum / covered;
+  const double stddev = std::sqrt(std::max(0.0, lumaSq / covered - mean * mean));
+  EXPECT_GT(mean, 40.0);    // lit, not black
+  EXPECT_GT(stddev, 4.0);   // shaded, not a flat silhouette
+  // The frame's centre row crosses the character.
+  bool centreHit = false;
+  for (std::uint32_t x = 0; x < extent.width; ++x) {
+    const std::size_t i = (std::size_t{extent.height / 2} * extent.width + x) * 4;
+    centreHit |= !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
+  }
+  EXPECT_TRUE(centreHit);
+}
+
+// Several frames through a FrameRing (two frames in flight, resources per slot) with
+// synchronization validation: any missing barrier or hazard across frames is reported.
+class GpuSyncValidation : public GpuTest {
+ protected:
+  bool syncValidation() const override { return true; }
+};
+
+TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
+  auto c = importGltf(asset("RobotExpressive/RobotExpressive.glb"));
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  const VkExtent2D extent{128, 128};
+  gpu::FrameRing frames(*ctx_);
+  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  for (std::uint32_t i = 0; i < frames.size(); ++i)
+    targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, extent));
+  render::CharacterRenderer renderer(*ctx_, *c, render::kOffscreenColorFormat,
+                                     render::kDepthFormat, frames.size());
+  render::Camera camera;
+  camera.position = {0.0f, 3.0f, 12.0f};
+  camera.target = {0.0f, 2.0f, 0.0f};
+  for (int frame = 0; frame < 6; ++frame) {
+    gpu::FrameSlot& slot = frames.begin();
+    Posed p = poseAt(*c, 0, 0.1f * frame);
+    renderer.update(slot.index, p.palette, p.pose.morphWeights,
+                    render::makeFrameUniforms(camera, 1.0f, render::Lighting{}));
+    renderer.recordSkin(slot.cmd, slot.index);
+    targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
+    renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
+    targets[slot.index]->endAndCopy(slot.cmd);
+    frames.submit(slot, false);
+  }
+  frames.waitAll();
+}
+
+// The validation hook must be able to fail: a deliberately invalid call is counted.
+TEST(GpuValidationHook, CountsAnInvalidCall) {
+  auto ctx = test::makeValidatedContext();
+  ASSERT_NE(ctx, nullptr);
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = 0;  // invalid: size must be greater than 0
+  bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  const VkResult r = vkCreateBuffer(ctx->device(), &bci, nullptr, &buffer);
+  if (r == VK_SUCCESS) vkDestroyBuffer(ctx->device(), buffer, nullptr);
+  EXPECT_GT(ctx->validationMessageCount(), 0u);
+}
+
+}  // namespace
+}  // namespace vantage

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs every Debian package Vantage needs to build, test and run. Idempotent: packages that
+# are already present are skipped, so a second run does no network work. Run as root (CI does).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # Vulkan: loader + headers, lavapipe (the CPU driver), validation layers, tools
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  glslang-tools glslang-dev spirv-tools
+  # windowing, math, glTF
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  # geometry
+  libembree-dev libmeshoptimizer-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # windowed tests, video output, viewer UI
+  xvfb xauth ffmpeg libimgui-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO=sudo
+else
+  SUDO=
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,294 @@
+#include "commands.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include "anim/pose.h"
+#include "asset/gltf_import.h"
+#include "cli.h"
+#include "core/log.h"
+#include "gpu/commands.h"
+#include "gpu/context.h"
+#include "gpu/image_io.h"
+#include "gpu/swapchain.h"
+#include "render/character_renderer.h"
+#include "render/target.h"
+
+namespace vantage::cli {
+namespace {
+
+const glm::vec4 kBackground{0.42f, 0.50f, 0.60f, 1.0f};  // linear; a soft blue-grey
+
+int usageError(const std::string& command, const std::string& message) {
+  std::fprintf(stderr, "vantage %s: %s (see vantage --help)\n", command.c_str(), message.c_str());
+  return kExitUsage;
+}
+
+int inputError(const Error& e) {
+  std::fprintf(stderr, "error: %s\n", e.message.c_str());
+  return kExitBadInput;
+}
+
+const std::vector<std::string> kGpuFlags = {"--device"};
+
+Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {
+  gpu::ContextOptions options;
+  options.device = args.get("--device").value_or("");
+  const char* env = std::getenv("VANTAGE_VALIDATION");
+  options.validation = args.has("--validation") || (env && *env && std::string(env) != "0");
+  options.presentation = presentation;
+  auto ctx = gpu::Context::create(options);
+  if (ctx) {
+    const gpu::DeviceInfo& info = (*ctx)->info();
+    VANTAGE_INFO("device: %s (%s, %s)", info.name.c_str(), info.driverName.c_str(),
+                 info.driverVersion.c_str());
+  }
+  return ctx;
+}
+
+// Which clip --clip names: an index or a name; no flag means clip 0 (if any).
+Result<std::uint32_t> chooseClip(const Character& c, const Args& args) {
+  auto flag = args.get("--clip");
+  if (!flag) return c.clips.empty() ? kNoIndex : 0u;
+  if (c.clips.empty()) return Error{c.sourcePath + ": --clip " + *flag + ": file has no clips"};
+  const std::uint32_t byName = c.findClip(*flag);
+  if (byName != kNoIndex) return byName;
+  auto index = parseUint("--clip", *flag, 0, static_cast<std::uint32_t>(c.clips.size() - 1));
+  if (!index)
+    return Error{c.sourcePath + ": --clip " + *flag + ": no clip with that name or index (" +
+                 std::to_string(c.clips.size()) + " clips)"};
+  return *index;
+}
+
+// The character posed at a clip time: what the GPU needs (palette, morph weights) plus the
+// CPU-skinned bounds for framing.
+struct PosedCharacter {
+  Pose pose;
+  std::vector<glm::mat4> model, palette;
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+};
+
+void poseAt(const Character& c, std::uint32_t clip, float time, PosedCharacter& out,
+            bool computeBounds) {
+  out.pose = restPose(c);
+  if (clip != kNoIndex) sampleClip(c, c.clips[clip], time, out.pose);
+  out.model.resize(c.nodes.size());
+  out.palette.resize(c.palette.size());
+  computeModelMatrices(c, out.pose, out.model);
+  computeSkinPalette(c, out.model, out.palette);
+  if (!computeBounds) return;
+  std::vector<SkinnedVertex> skinned(c.vertices.size());
+  skinVertices(c, out.pose, out.palette, skinned);
+  out.boundsMin = glm::vec3(INFINITY);
+  out.boundsMax = glm::vec3(-INFINITY);
+  for (const SkinnedVertex& v : skinned) {
+    out.boundsMin = glm::min(out.boundsMin, v.position);
+    out.boundsMax = glm::max(out.boundsMax, v.position);
+  }
+  if (skinned.empty()) out.boundsMin = out.boundsMax = glm::vec3(0.0f);
+}
+
+Result<Character> loadCharacter(const std::string& path) {
+  Stopwatch sw;
+  auto c = importGltf(path);
+  if (c)
+    VANTAGE_INFO("loaded %s: %zu nodes, %zu palette entries, %zu vertices, %zu triangles, "
+                 "%zu clips (%.1f ms)",
+                 path.c_str(), c->nodes.size(), c->palette.size(), c->vertices.size(),
+                 c->indices.size() / 3, c->clips.size(), sw.elapsedMs());
+  return c;
+}
+
+}  // namespace
+
+int runRender(int argc, char** argv) {
+  auto args = parse(argc, argv, 2, {"--out", "--clip", "--time", "--size", "--device"},
+                    {"--validation"});
+  if (!args) return usageError("render", args.error().message);
+  if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
+  auto out = args->get("--out");
+  if (!out) return usageError("render", "--out OUT.png is required");
+  float time = 0.0f;
+  if (auto t = args->get("--time")) {
+    auto v = parseFloat("--time", *t);
+    if (!v) return usageError("render", v.error().message);
+    time = *v;
+  }
+  Size size{1024, 1024};
+  if (auto s = args->get("--size")) {
+    auto v = parseSize("--size", *s);
+    if (!v) return usageError("render", v.error().message);
+    size = *v;
+  }
+
+  auto character = loadCharacter(args->positional[0]);
+  if (!character) return inputError(character.error());
+  auto clip = chooseClip(*character, *args);
+  if (!clip) return inputError(clip.error());
+
+  Stopwatch sw;
+  PosedCharacter posed;
+  poseAt(*character, *clip, time, posed, true);
+
+  auto ctx = makeContext(*args, false);
+  if (!ctx) return inputError(ctx.error());
+  gpu::Context& gpu = **ctx;
+  render::OffscreenTarget target(gpu, {size.width, size.height});
+  render::CharacterRenderer renderer(gpu, *character, target.colorFormat(), render::kDepthFormat,
+                                     1);
+  const float aspect = float(size.width) / float(size.height);
+  const render::Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect);
+  renderer.update(0, posed.palette, posed.pose.morphWeights,
+                  render::makeFrameUniforms(camera, aspect, render::Lighting{}));
+  gpu.submitAndWait([&](VkCommandBuffer cb) {
+    renderer.recordSkin(cb, 0);
+    target.begin(cb, kBackground);
+    renderer.recordDraw(cb, 0, glm::mat4(1.0f));
+    target.endAndCopy(cb);
+  });
+  const std::vector<std::uint8_t> pixels = target.pixels();
+  if (auto st = gpu::writePng(*out, size.width, size.height, pixels); !st)
+    return inputError(st.error());
+  VANTAGE_INFO("wrote %s (%ux%u, clip %s, t = %.3f s) in %.1f ms", out->c_str(), size.width,
+               size.height,
+               *clip == kNoIndex ? "none" : character->clips[*clip].name.c_str(), time,
+               sw.elapsedMs());
+  return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
+}
+
+int runValidate(int argc, char** argv) {
+  auto args = parse(argc, argv, 2, {}, {});
+  if (!args) return usageError("validate", args.error().message);
+  if (args->positional.size() != 1) return usageError("validate", "expected one FILE");
+  auto c = importGltf(args->positional[0]);
+  if (!c) return inputError(c.error());
+  std::printf("%s: ok: %zu nodes, %zu palette entries, %zu vertices, %zu triangles, %zu "
+              "materials, %zu clips, %u morph weights\n",
+              args->positional[0].c_str(), c->nodes.size(), c->palette.size(), c->vertices.size(),
+              c->indices.size() / 3, c->materials.size(), c->clips.size(), c->morphWeightCount);
+  return kExitOk;
+}
+
+int runDevices(int argc, char** argv) {
+  auto args = parse(argc, argv, 2, {}, {});
+  if (!args) return usageError("devices", args.error().message);
+  auto list = gpu::listDevices();
+  if (!list) return inputError(list.error());
+  for (const std::string& line : *list) std::printf("%s\n", line.c_str());
+  return kExitOk;
+}
+
+namespace {
+
+// The window loop: frames in flight, swapchain recreation on resize, no device idling.
+int viewLoop(gpu::Context& gpu, GLFWwindow* window, const Character& character,
+             std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt) {
+  auto swapchain = gpu::Swapchain::create(gpu, window);
+  if (!swapchain) return inputError(swapchain.error());
+  gpu::Swapchain& sc = **swapchain;
+  gpu::FrameRing frames(gpu);
+  render::CharacterRenderer renderer(gpu, character, sc.format(), render::kDepthFormat,
+                                     frames.size());
+  std::vector<gpu::Image> depth;  // one per frame slot, sized to the swapchain
+  PosedCharacter posed;
+  poseAt(character, clip, 0.0f, posed, true);
+  const glm::vec3 center = 0.5f * (posed.boundsMin + posed.boundsMax);
+  const float duration = clip == kNoIndex ? 0.0f : character.clips[clip].duration;
+
+  Stopwatch clock;
+  std::uint32_t presented = 0;
+  while (!glfwWindowShouldClose(window) && (maxFrames == 0 || presented < maxFrames)) {
+    glfwPollEvents();
+    if (resizeAt && presented == resizeAt) glfwSetWindowSize(window, 480, 360);
+    gpu::FrameSlot& slot = frames.begin();
+    std::uint32_t imageIndex = 0;
+    if (!sc.acquire(slot.imageAcquired, &imageIndex)) continue;  // recreated or minimised
+    if (depth.size() != frames.size() || depth[slot.index].extent().width != sc.extent().width ||
+        depth[slot.index].extent().height != sc.extent().height) {
+      depth.resize(frames.size());
+      depth[slot.index] = gpu::Image(gpu, sc.extent(), render::kDepthFormat,
+                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                     VK_IMAGE_ASPECT_DEPTH_BIT);
+    }
+    const float t = static_cast<float>(clock.elapsedMs() * 1e-3);
+    poseAt(character, clip, duration > 0.0f ? std::fmod(t, duration) : 0.0f, posed, false);
+    const float aspect = float(sc.extent().width) / float(sc.extent().height);
+    render::Camera camera = render::frameBox(
+        posed.boundsMin, posed.boundsMax, aspect,
+        glm::vec3(-std::sin(0.3f * t), -0.2f, -std::cos(0.3f * t)));
+    camera.target = center;
+    renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
+                    render::makeFrameUniforms(camera, aspect, render::Lighting{}));
+    renderer.recordSkin(slot.cmd, slot.index);
+    const gpu::Image& d = depth[slot.index];
+    render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), d.handle(),
+                           d.view(), sc.extent(), kBackground);
+    renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
+    vkCmdEndRendering(slot.cmd);
+    // Colour writes finish before the presentation engine reads the image.
+    gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    frames.submit(slot, true);
+    sc.present(imageIndex, slot.renderFinished);
+    ++presented;
+  }
+  frames.waitAll();
+  VANTAGE_INFO("presented %u frames in %.1f ms, %u swapchain recreations", presented,
+               clock.elapsedMs(), sc.recreateCount());
+  return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+int runView(int argc, char** argv) {
+  auto args = parse(argc, argv, 2, {"--clip", "--size", "--frames", "--device", "--resize-at"},
+                    {"--validation"});
+  if (!args) return usageError("view", args.error().message);
+  if (args->positional.size() != 1) return usageError("view", "expected one INPUT file");
+  Size size{960, 720};
+  if (auto s = args->get("--size")) {
+    auto v = parseSize("--size", *s);
+    if (!v) return usageError("view", v.error().message);
+    size = *v;
+  }
+  std::uint32_t maxFrames = 0, resizeAt = 0;
+  if (auto f = args->get("--frames")) {
+    auto v = parseUint("--frames", *f, 1, 1u << 30);
+    if (!v) return usageError("view", v.error().message);
+    maxFrames = *v;
+  }
+  if (auto f = args->get("--resize-at")) {  // test hook: shrink the window at this frame
+    auto v = parseUint("--resize-at", *f, 1, 1u << 30);
+    if (!v) return usageError("view", v.error().message);
+    resizeAt = *v;
+  }
+  auto character = loadCharacter(args->positional[0]);
+  if (!character) return inputError(character.error());
+  auto clip = chooseClip(*character, *args);
+  if (!clip) return inputError(clip.error());
+
+  if (!glfwInit()) return inputError(Error{"no display: cannot open a window (use vantage render)"});
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(static_cast<int>(size.width),
+                                        static_cast<int>(size.height), "Vantage", nullptr, nullptr);
+  int code = kExitBadInput;
+  if (!window) {
+    inputError(Error{"cannot create a window"});
+  } else {
+    auto ctx = makeContext(*args, true);
+    code = ctx ? viewLoop(**ctx, window, *character, *clip, maxFrames, resizeAt)
+               : inputError(ctx.error());
+    glfwDestroyWindow(window);
+  }
+  glfwTerminate();
+  return code;
+}
+
+}  // namespace vantage::cli

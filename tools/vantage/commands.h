@@ -1,0 +1,11 @@
+// The `vantage` subcommands. Each returns a process exit code (cli::kExit*).
+#pragma once
+
+namespace vantage::cli {
+
+int runRender(int argc, char** argv);
+int runValidate(int argc, char** argv);
+int runView(int argc, char** argv);
+int runDevices(int argc, char** argv);
+
+}  // namespace vantage::cli

@@ -1,0 +1,49 @@
+// vantage: the command-line front end of the engine.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli.h"
+#include "commands.h"
+
+namespace {
+
+const char kUsage[] =
+    "usage: vantage <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  render INPUT --out OUT.png [--clip NAME|INDEX] [--time T] [--size WxH]\n"
+    "         render a glTF character posed at a clip time to a PNG (headless)\n"
+    "  validate FILE        check a glTF file; prints a summary, exit 1 on errors\n"
+    "  view INPUT [--clip NAME|INDEX] [--size WxH] [--frames N]\n"
+    "         open a window and play the character's clip\n"
+    "  devices              list Vulkan devices\n"
+    "  --version            print the version\n"
+    "\n"
+    "GPU options (render, view): --device INDEX|NAME (or VANTAGE_DEVICE), --validation\n"
+    "exit codes: 0 success, 1 bad input, 2 usage error\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vantage::cli;
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return kExitUsage;
+  }
+  const std::string command = argv[1];
+  if (command == "--version" || command == "version") {
+    std::printf("vantage %s\n", VANTAGE_VERSION);
+    return kExitOk;
+  }
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  if (command == "render") return runRender(argc, argv);
+  if (command == "validate") return runValidate(argc, argv);
+  if (command == "view") return runView(argc, argv);
+  if (command == "devices") return runDevices(argc, argv);
+  std::fprintf(stderr, "vantage: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+  return kExitUsage;
+}
