@@ -43,7 +43,9 @@ void main() {
     sn += w * (mat3(m) * n);
   }
   const float len = length(sn);
-  sn = len > 0.0 ? sn / len : normalize(n);
+  // Zero-length skinned normal: the morphed input normal, normalised (zero stays zero), as on the CPU.
+  const float nlen = length(n);
+  sn = len > 0.0 ? sn / len : (nlen > 0.0 ? n / nlen : vec3(0.0));
   outVertices[index].position = vec4(sp, 1.0);
   outVertices[index].normal = vec4(sn, 0.0);
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -21,7 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string assetPath(const std::string& rel) { return std::string(VANTAGE_ASSETS_DIR) + "/" + rel; }
+std::string assetPath(const std::string& rel) {
+  return std::string(VANTAGE_ASSETS_DIR) + "/" + rel;
+}
 std::string badPath(const std::string& file) {
   return std::string(VANTAGE_TEST_DATA_DIR) + "/bad/" + file;
 }
@@ -81,7 +84,8 @@ void expectWellFormed(const Character& c) {
   }
   for (const Material& m : c.materials)
     EXPECT_TRUE(m.baseColorImage == kNoIndex || m.baseColorImage < c.images.size());
-  for (const Image& img : c.images) EXPECT_EQ(img.rgba8.size(), std::size_t(img.width) * img.height * 4);
+  for (const Image& img : c.images)
+    EXPECT_EQ(img.rgba8.size(), std::size_t(img.width) * img.height * 4);
 }
 
 // The nodes the skinned vertices of `c` are bound to (weight > 0).
@@ -163,7 +167,8 @@ void writeExternalTriangle(const fs::path& dir, const std::string& uri, bool wri
   const std::size_t start = json.find(prefix);
   ASSERT_NE(start, std::string::npos);
   const std::size_t end = json.find('"', start);
-  const std::vector<std::uint8_t> bin = decodeBase64(json.substr(start + prefix.size(), end - start - prefix.size()));
+  const std::vector<std::uint8_t> bin =
+      decodeBase64(json.substr(start + prefix.size(), end - start - prefix.size()));
   json.replace(start, end - start, uri);
   writeText(dir / "tri.gltf", json);
   if (writeBin) writeBytes(dir / uri, bin);
@@ -257,9 +262,11 @@ TEST(GltfImport, RobotExpressiveRigidMeshesFollowJoints) {
   for (const PaletteEntry& e : c.palette) {
     if (e.inverseBind != glm::mat4(1.0f)) continue;
     ++rigid;
-    const std::uint32_t parent = c.nodes[e.node].parent;
-    ASSERT_NE(parent, kNoIndex);
-    EXPECT_TRUE(skinJoints.count(parent)) << c.nodes[e.node].name << " is not under a joint";
+    // Some hang directly under a joint (FootL_1 <- FootL), some under a group node that is
+    // (Head_2 <- Head_1 <- Head).
+    std::uint32_t up = c.nodes[e.node].parent;
+    while (up != kNoIndex && !skinJoints.count(up)) up = c.nodes[up].parent;
+    EXPECT_NE(up, kNoIndex) << c.nodes[e.node].name << " is not under a joint";
   }
   EXPECT_EQ(rigid, 15u);
   // Rigid vertices use their one entry with weight 1.
@@ -433,17 +440,52 @@ TEST(GltfImportErrors, SamplerOutputCountMismatch) {
 
 // Variations of the valid fixture made in memory, one defect each.
 class FixtureEdit : public ::testing::Test {
- protected:
+ public:
   static Result<Character> importEdited(const std::string& from, const std::string& to) {
+    return importEdits({{from, to}});
+  }
+  static Result<Character> importEdits(
+      const std::vector<std::pair<std::string, std::string>>& edits) {
     std::string json = readText(badPath("valid_triangle.gltf"));
-    const std::size_t at = json.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) json.replace(at, from.size(), to);
+    for (const auto& [from, to] : edits) {
+      const std::size_t at = json.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) json.replace(at, from.size(), to);
+    }
     return importGltfFromMemory(
         std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()),
         VANTAGE_TEST_DATA_DIR "/bad", "edited.gltf");
   }
 };
+
+// Accessor 0 (POSITION) gets a sparse override of vertex 1 from a second buffer holding
+// u16 index `sparseBase64` names, padded to 4 bytes, then the value (5, 6, 7).
+Result<Character> importWithSparsePosition(const std::string& sparseBase64) {
+  return FixtureEdit::importEdits(
+      {{"\"count\": 3,\n   \"type\": \"VEC3\"",
+        "\"count\": 3, \"type\": \"VEC3\", \"sparse\": {\"count\": 1, \"indices\": "
+        "{\"bufferView\": 7, \"componentType\": 5123}, \"values\": {\"bufferView\": 8}}"},
+       {"\n ],\n \"accessors\": [",
+        ",{\"buffer\": 1, \"byteLength\": 4}, {\"buffer\": 1, \"byteOffset\": 4, "
+        "\"byteLength\": 12}\n ],\n \"accessors\": ["},
+       {"\n ],\n \"bufferViews\": [",
+        ",{\"byteLength\": 16, \"uri\": \"data:application/octet-stream;base64," + sparseBase64 +
+            "\"}\n ],\n \"bufferViews\": ["}});
+}
+
+TEST(FixtureSparse, SparseAccessorOverridesBaseValues) {
+  const Result<Character> r = importWithSparsePosition("AQAAAAAAoEAAAMBAAADgQA==");  // index 1
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->vertices.size(), 3u);
+  EXPECT_EQ(r->vertices[0].position, glm::vec3(0, 0, 0));
+  EXPECT_EQ(r->vertices[1].position, glm::vec3(5, 6, 7));
+  EXPECT_EQ(r->vertices[2].position, glm::vec3(0, 1, 0));
+}
+
+TEST(FixtureSparse, SparseIndexOutOfRange) {
+  expectError(importWithSparsePosition("CQAAAAAAoEAAAMBAAADgQA=="), "edited.gltf",  // index 9
+              "accessor 0: sparse index 9 is out of range");
+}
 
 TEST_F(FixtureEdit, ChildIndexOutOfRange) {
   expectError(importEdited("\"children\": [\n    2\n   ]", "\"children\": [42]"), "edited.gltf",
@@ -461,8 +503,9 @@ TEST_F(FixtureEdit, SelfParentIsACycle) {
 }
 
 TEST_F(FixtureEdit, WrongAttributeType) {
-  expectError(importEdited("\"count\": 3,\n   \"type\": \"VEC3\"", "\"count\": 3, \"type\": \"VEC2\""),
-              "edited.gltf", "POSITION: accessor 0 has type VEC2, expected VEC3");
+  expectError(
+      importEdited("\"count\": 3,\n   \"type\": \"VEC3\"", "\"count\": 3, \"type\": \"VEC2\""),
+      "edited.gltf", "POSITION: accessor 0 has type VEC2, expected VEC3");
 }
 
 TEST_F(FixtureEdit, BadInterpolation) {
@@ -476,8 +519,9 @@ TEST_F(FixtureEdit, ChannelTargetsMissingNode) {
 }
 
 TEST_F(FixtureEdit, TooFewInverseBindMatrices) {
-  expectError(importEdited("\"count\": 2,\n   \"type\": \"MAT4\"", "\"count\": 1, \"type\": \"MAT4\""),
-              "edited.gltf", "skin 0: inverseBindMatrices has 1 matrices, fewer than its 2 joints");
+  expectError(
+      importEdited("\"count\": 2,\n   \"type\": \"MAT4\"", "\"count\": 1, \"type\": \"MAT4\""),
+      "edited.gltf", "skin 0: inverseBindMatrices has 1 matrices, fewer than its 2 joints");
 }
 
 TEST_F(FixtureEdit, HugeCountIsRefusedBeforeAllocating) {
@@ -486,10 +530,11 @@ TEST_F(FixtureEdit, HugeCountIsRefusedBeforeAllocating) {
               "edited.gltf", "accessor 0: count 4000000000 exceeds the limit");
 }
 
-TEST_F(FixtureEdit, NonFiniteNodeTransform) {
-  // JSON has no NaN literal; 1e999 parses to infinity.
+TEST_F(FixtureEdit, OverflowingNumberIsRefused) {
+  // JSON has no NaN literal and the parser refuses 1e999, so non-finite values reach the
+  // importer only through binary data (nan_position.gltf).
   expectError(importEdited("\"translation\": [\n    0,\n    1,", "\"translation\": [0, 1e999,"),
-              "edited.gltf", "node 2: transform contains NaN or infinity");
+              "edited.gltf", "number overflow");
 }
 
 TEST_F(FixtureEdit, MalformedJson) {

@@ -20,7 +20,8 @@ KeySpan findKeys(const std::vector<float>& times, float t) {
   if (t <= times.front()) return {0, 0, 0.0f, 0.0f};
   if (t >= times.back()) return {last, last, 0.0f, 0.0f};
   // times[k0] <= t < times[k1], so dt > 0 even when keys repeat.
-  const std::size_t k1 = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+  const std::size_t k1 =
+      std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
   const std::size_t k0 = k1 - 1;
   const float dt = times[k1] - times[k0];
   return {k0, k1, (t - times[k0]) / dt, dt};
@@ -56,7 +57,9 @@ void sampleComponents(const Channel& ch, const KeySpan& span, float* out) {
     out[c] = h00 * v0[c] + h10 * span.dt * b0[c] + h01 * v1[c] + h11 * span.dt * a1[c];
 }
 
-glm::quat toQuat(const float* xyzw) { return glm::quat(xyzw[3], xyzw[0], xyzw[1], xyzw[2]); }
+glm::quat toQuat(const float* xyzw) {
+  return glm::quat(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+}
 
 // Slerp along the shorter arc; nlerp where the angle is too small for slerp to be accurate.
 glm::quat slerpShortest(const glm::quat& a, glm::quat b, float s) {
@@ -120,7 +123,9 @@ void sampleClip(const Character& character, const Clip& clip, float t, Pose& pos
         sampleComponents(ch, span, v);
         local.scale = glm::vec3(v[0], v[1], v[2]);
         break;
-      case ChannelPath::kRotation: local.rotation = sampleRotation(ch, span); break;
+      case ChannelPath::kRotation:
+        local.rotation = sampleRotation(ch, span);
+        break;
       case ChannelPath::kWeights: {
         const MorphSlot* slot = slotOfNode(character, ch.node);
         if (!slot || slot->targetCount != ch.components) break;  // importer guarantees a match

@@ -21,9 +21,9 @@
 #include "core/log.h"
 
 // Evaluates a Status/Result expression and returns its Error from the enclosing function.
-#define VANTAGE_TRY(expr)                                   \
-  do {                                                      \
-    auto vantage_try_result_ = (expr);                      \
+#define VANTAGE_TRY(expr)                                              \
+  do {                                                                 \
+    auto vantage_try_result_ = (expr);                                 \
     if (!vantage_try_result_.ok()) return vantage_try_result_.error(); \
   } while (0)
 
@@ -65,7 +65,8 @@ std::string oneLine(const std::string& text) {
 bool endsWithNoCase(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
   });
 }
 
@@ -91,8 +92,7 @@ bool uriFromJoined(const FsContext& ctx, const std::string& joined, std::string*
     return true;
   }
   const std::string prefix = ctx.baseDir.back() == '/' ? ctx.baseDir : ctx.baseDir + "/";
-  if (joined.size() <= prefix.size() || joined.compare(0, prefix.size(), prefix) != 0)
-    return false;
+  if (joined.size() <= prefix.size() || joined.compare(0, prefix.size(), prefix) != 0) return false;
   *uri = joined.substr(prefix.size());
   return true;
 }
@@ -117,7 +117,9 @@ bool fsFileExists(const std::string& path, void* user) {
 }
 
 // Never the default: tinygltf's ExpandFilePath runs wordexp() on asset-controlled strings.
-std::string fsExpandFilePath(const std::string& path, void*) { return path; }
+std::string fsExpandFilePath(const std::string& path, void*) {
+  return path;
+}
 
 bool fsReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                      void* user) {
@@ -177,13 +179,20 @@ enum ComponentBit : std::uint32_t {
 
 std::uint32_t componentBit(int type) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return kI8;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return kU8;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return kI16;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return kU16;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return kU32;
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return kF32;
-    default: return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return kI8;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return kU8;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return kI16;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return kU16;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return kU32;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return kF32;
+    default:
+      return 0;  // INT and DOUBLE are not glTF 2.0 accessor types
   }
 }
 
@@ -195,27 +204,43 @@ std::size_t componentBytes(std::uint32_t bit) {
 
 int typeComponents(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 const char* typeName(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "unknown";
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+      return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+      return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
+    default:
+      return "unknown";
   }
 }
 
@@ -223,8 +248,8 @@ const char* typeName(int type) {
 struct AccessorSpec {
   int type = TINYGLTF_TYPE_SCALAR;
   std::uint32_t components = kF32;  // allowed component types (ComponentBit)
-  bool integer = false;  // read as integers (indices, joints): must not be normalized;
-                         // otherwise integer components must be normalized (glTF 3.11)
+  bool integer = false;             // read as integers (indices, joints): must not be normalized;
+                                    // otherwise integer components must be normalized (glTF 3.11)
 };
 
 // A validated accessor: every element (and sparse entry) lies inside its buffer.
@@ -261,14 +286,18 @@ float toFloat(const std::uint8_t* p, std::uint32_t bit) {
       std::memcpy(&v, p, 4);
       return v;
     }
-    case kU8: return static_cast<float>(p[0]) / 255.0f;
-    case kI8: return std::max(static_cast<float>(static_cast<std::int8_t>(p[0])) / 127.0f, -1.0f);
-    case kU16: return static_cast<float>(toUint(p, kU16)) / 65535.0f;
+    case kU8:
+      return static_cast<float>(p[0]) / 255.0f;
+    case kI8:
+      return std::max(static_cast<float>(static_cast<std::int8_t>(p[0])) / 127.0f, -1.0f);
+    case kU16:
+      return static_cast<float>(toUint(p, kU16)) / 65535.0f;
     case kI16: {
       const auto v = static_cast<std::int16_t>(toUint(p, kU16));
       return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
     }
-    default: return static_cast<float>(toUint(p, bit));
+    default:
+      return static_cast<float>(toUint(p, bit));
   }
 }
 
@@ -321,8 +350,8 @@ bool toRgba8(const tinygltf::Image& src, Image* out) {
     for (std::size_t c = 0; c < comp; ++c) {
       const std::uint8_t* s = &src.image[(p * comp + c) * bytesPer];
       px[c] = bytesPer == 1 ? s[0]
-                            : static_cast<std::uint8_t>((std::uint32_t(toUint(s, kU16)) * 255u +
-                                                         32767u) / 65535u);
+                            : static_cast<std::uint8_t>(
+                                  (std::uint32_t(toUint(s, kU16)) * 255u + 32767u) / 65535u);
     }
     if (comp <= 2) {  // grey (+ alpha)
       px[3] = comp == 2 ? px[1] : 255;
@@ -393,6 +422,8 @@ class Importer {
   Result<std::uint32_t> primitiveMaterial(int material, const std::string& where);
   Result<std::uint32_t> paletteEntry(std::uint32_t node, const glm::mat4& inverseBind);
   Status buildClips();
+  bool channelTarget(const tinygltf::AnimationChannel& src, const std::string& where, Channel& out,
+                     AccessorSpec& spec) const;
   Status buildChannel(const tinygltf::Animation& anim, std::size_t channelIndex,
                       const std::string& where, Clip& clip);
 
@@ -402,11 +433,11 @@ class Importer {
   Character c_;
   std::vector<std::uint32_t> nodeMap_;  // glTF node -> Character node
   std::vector<bool> inScene_;           // by glTF node: reachable from the scene we show
-  std::vector<std::vector<glm::mat4>> skinInverseBind_;      // by glTF skin, validated
-  std::vector<std::vector<std::uint32_t>> skinPalette_;      // glTF skin -> entries (lazy)
-  std::vector<std::vector<std::uint32_t>> entriesOfNode_;    // Character node -> entries
-  std::vector<std::uint32_t> slotOfNode_;                    // Character node -> morph slot
-  std::vector<std::uint32_t> imageMap_;                      // glTF image -> Character image
+  std::vector<std::vector<glm::mat4>> skinInverseBind_;    // by glTF skin, validated
+  std::vector<std::vector<std::uint32_t>> skinPalette_;    // glTF skin -> entries (lazy)
+  std::vector<std::vector<std::uint32_t>> entriesOfNode_;  // Character node -> entries
+  std::vector<std::uint32_t> slotOfNode_;                  // Character node -> morph slot
+  std::vector<std::uint32_t> imageMap_;                    // glTF image -> Character image
   std::uint32_t defaultMaterial_ = kNoIndex;
   std::size_t animationFloats_ = 0;
 };
@@ -434,8 +465,8 @@ Result<AccessorView> Importer::viewAccessor(int index, const std::string& where,
   const tinygltf::Accessor& a = m_.accessors[std::size_t(index)];
   const std::string self = "accessor " + str(index);
   if (a.type != spec.type)
-    return fail(where, self + " has type " + typeName(a.type) + ", expected " +
-                           typeName(spec.type));
+    return fail(where,
+                self + " has type " + typeName(a.type) + ", expected " + typeName(spec.type));
   AccessorView v;
   v.component = componentBit(a.componentType);
   if (!(v.component & spec.components))
@@ -456,8 +487,8 @@ Result<AccessorView> Importer::viewAccessor(int index, const std::string& where,
     if (v.stride < v.elementBytes || v.stride > 252 || v.stride % componentBytes(v.component))
       return fail(self, "byteStride " + str(v.stride) + " of bufferView " + str(a.bufferView) +
                             " is invalid for " + str(v.elementBytes) + "-byte elements");
-    const std::uint64_t need = std::uint64_t(a.byteOffset) +
-                               std::uint64_t(v.stride) * (v.count - 1) + v.elementBytes;
+    const std::uint64_t need =
+        std::uint64_t(a.byteOffset) + std::uint64_t(v.stride) * (v.count - 1) + v.elementBytes;
     if (a.byteOffset > bytes->size() || need > bytes->size())
       return fail(self, "count*stride exceeds bufferView " + str(a.bufferView) + " (needs " +
                             std::to_string(need) + " bytes, has " + str(bytes->size()) + ")");
@@ -470,13 +501,12 @@ Result<AccessorView> Importer::viewAccessor(int index, const std::string& where,
 Status Importer::viewSparse(const tinygltf::Accessor& a, const std::string& self,
                             AccessorView& v) const {
   if (a.sparse.count < 1 || std::size_t(a.sparse.count) > v.count)
-    return fail(self, "sparse count " + str(a.sparse.count) + " is out of range 1.." +
-                          str(v.count));
+    return fail(self,
+                "sparse count " + str(a.sparse.count) + " is out of range 1.." + str(v.count));
   v.sparseCount = std::size_t(a.sparse.count);
   v.sparseIndexComponent = componentBit(a.sparse.indices.componentType);
   if (!(v.sparseIndexComponent & (kU8 | kU16 | kU32)))
-    return fail(self, "sparse indices have component type " +
-                          str(a.sparse.indices.componentType));
+    return fail(self, "sparse indices have component type " + str(a.sparse.indices.componentType));
   struct Part {
     int view, offset;
     std::size_t bytes;
@@ -491,7 +521,8 @@ Status Importer::viewSparse(const tinygltf::Accessor& a, const std::string& self
   for (const Part& part : parts) {
     Result<std::span<const std::uint8_t>> bytes = bufferView(part.view, self + " " + part.what);
     if (!bytes.ok()) return bytes.error();
-    const std::uint64_t need = std::uint64_t(part.offset) + std::uint64_t(part.bytes) * v.sparseCount;
+    const std::uint64_t need =
+        std::uint64_t(part.offset) + std::uint64_t(part.bytes) * v.sparseCount;
     if (part.offset < 0 || need > bytes->size())
       return fail(self, std::string(part.what) + " exceed bufferView " + str(part.view));
     *part.out = bytes->data() + part.offset;
@@ -513,11 +544,11 @@ Result<std::vector<T>> Importer::decode(const AccessorView& v, const std::string
   const std::size_t indexBytes = componentBytes(v.sparseIndexComponent);
   for (std::size_t s = 0; s < v.sparseCount; ++s) {
     const std::uint32_t target = toUint(v.sparseIndices + s * indexBytes, v.sparseIndexComponent);
-    const bool increasing = s == 0 || target > toUint(v.sparseIndices + (s - 1) * indexBytes,
-                                                      v.sparseIndexComponent);
+    const bool increasing =
+        s == 0 || target > toUint(v.sparseIndices + (s - 1) * indexBytes, v.sparseIndexComponent);
     if (target >= v.count || !increasing)
-      return fail(self, "sparse index " + std::to_string(target) +
-                            " is out of range or not increasing");
+      return fail(self,
+                  "sparse index " + std::to_string(target) + " is out of range or not increasing");
     for (std::size_t c = 0; c < comps; ++c)
       out[target * comps + c] = convert(v.sparseValues + (s * comps + c) * compBytes, v.component);
   }
@@ -561,9 +592,9 @@ Status Importer::buildNodes() {
         return fail(where, "child " + str(child) + " does not exist");
       if (std::size_t(child) == i) return fail(where, "node hierarchy has a cycle");
       if (parent[std::size_t(child)] >= 0)
-        return fail("node " + str(child), "has two parents (nodes " +
-                                              str(parent[std::size_t(child)]) + " and " + str(i) +
-                                              ")");
+        return fail(
+            "node " + str(child),
+            "has two parents (nodes " + str(parent[std::size_t(child)]) + " and " + str(i) + ")");
       parent[std::size_t(child)] = int(i);
     }
     if (node.mesh >= 0 && std::size_t(node.mesh) >= m_.meshes.size())
@@ -600,8 +631,7 @@ Status Importer::orderNodes(const std::vector<int>& parent) {
       out.parent = p < 0 ? kNoIndex : nodeMap_[std::size_t(p)];
       nodeMap_[std::size_t(src)] = std::uint32_t(c_.nodes.size());
       c_.nodes.push_back(std::move(out));
-      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
-        stack.push_back(*it);
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
     }
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -684,16 +714,14 @@ Status Importer::validateSkins() {
     if (skin.joints.size() > kMaxPalette) return fail(where, "has too many joints");
     for (std::size_t j = 0; j < skin.joints.size(); ++j)
       if (skin.joints[j] < 0 || std::size_t(skin.joints[j]) >= m_.nodes.size())
-        return fail(where, "joint " + str(j) + " references missing node " +
-                               str(skin.joints[j]));
+        return fail(where, "joint " + str(j) + " references missing node " + str(skin.joints[j]));
     if (skin.skeleton >= 0 && std::size_t(skin.skeleton) >= m_.nodes.size())
       return fail(where, "skeleton references missing node " + str(skin.skeleton));
     std::vector<glm::mat4>& ibm = skinInverseBind_[s];
     ibm.assign(skin.joints.size(), glm::mat4(1.0f));  // glTF: absent means identity
     if (skin.inverseBindMatrices < 0) continue;
-    Result<std::vector<float>> values =
-        readFloats(skin.inverseBindMatrices, where + ": inverseBindMatrices",
-                   {TINYGLTF_TYPE_MAT4, kF32});
+    Result<std::vector<float>> values = readFloats(
+        skin.inverseBindMatrices, where + ": inverseBindMatrices", {TINYGLTF_TYPE_MAT4, kF32});
     if (!values.ok()) return values.error();
     if (values->size() / 16 < skin.joints.size())
       return fail(where, "inverseBindMatrices has " + str(values->size() / 16) +
@@ -818,17 +846,17 @@ Status Importer::makeMorphSlot(MeshInstance& inst) {
   const std::size_t targets = mesh.primitives[0].targets.size();
   for (std::size_t p = 1; p < mesh.primitives.size(); ++p)
     if (mesh.primitives[p].targets.size() != targets)
-      return fail(where + " primitive " + str(p),
-                  "has " + str(mesh.primitives[p].targets.size()) +
-                      " morph targets, primitive 0 has " + str(targets));
+      return fail(where + " primitive " + str(p), "has " + str(mesh.primitives[p].targets.size()) +
+                                                      " morph targets, primitive 0 has " +
+                                                      str(targets));
   if (targets == 0) return Ok{};
   if (targets > 1024) return fail(where, "too many morph targets");
   const tinygltf::Node& node = m_.nodes[std::size_t(inst.sourceNode)];
   const std::vector<double>& rest = !node.weights.empty() ? node.weights : mesh.weights;
   if (!rest.empty() && rest.size() != targets)
-    return fail(!node.weights.empty() ? "node " + str(inst.sourceNode) : where,
-                "weights has " + str(rest.size()) + " entries for " + str(targets) +
-                    " morph targets");
+    return fail(
+        !node.weights.empty() ? "node " + str(inst.sourceNode) : where,
+        "weights has " + str(rest.size()) + " entries for " + str(targets) + " morph targets");
   if (!finite(mesh.weights)) return fail(where, "weights contain NaN or infinity");
   MorphSlot slot;
   slot.node = inst.node;
@@ -850,7 +878,8 @@ int attribute(const tinygltf::Primitive& prim, const char* name) {
 }
 
 Status Importer::emitPrimitive(const MeshInstance& inst, int primIndex) {
-  const tinygltf::Primitive& prim = m_.meshes[std::size_t(inst.mesh)].primitives[std::size_t(primIndex)];
+  const tinygltf::Primitive& prim =
+      m_.meshes[std::size_t(inst.mesh)].primitives[std::size_t(primIndex)];
   const std::string where = "mesh " + str(inst.mesh) + " primitive " + str(primIndex);
   if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
       prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -867,8 +896,7 @@ Status Importer::emitPrimitive(const MeshInstance& inst, int primIndex) {
   if (c_.vertices.size() + count > kMaxVertices)
     return fail(where, "vertex total exceeds the limit of " + str(kMaxVertices));
   std::vector<Vertex> verts(count);
-  for (std::size_t v = 0; v < count; ++v)
-    verts[v].position = glm::make_vec3(pos->data() + v * 3);
+  for (std::size_t v = 0; v < count; ++v) verts[v].position = glm::make_vec3(pos->data() + v * 3);
   bool hasNormals = false;
   VANTAGE_TRY(readSurface(prim, where, verts, &hasNormals));
   if (inst.skin >= 0) {
@@ -976,8 +1004,8 @@ Status Importer::readSkinning(const tinygltf::Primitive& prim, const std::string
     verts[v].weights = w;
   }
   if (unweighted)
-    VANTAGE_WARN("%s: %s: %zu vertices without weights bound to their first joint",
-                 name_.c_str(), where.c_str(), unweighted);
+    VANTAGE_WARN("%s: %s: %zu vertices without weights bound to their first joint", name_.c_str(),
+                 where.c_str(), unweighted);
   return Ok{};
 }
 
@@ -994,8 +1022,8 @@ Result<std::vector<std::uint32_t>> Importer::readTriangles(const tinygltf::Primi
     in = std::move(read).value();
     for (std::uint32_t index : in)
       if (index >= vertexCount)
-        return fail(where, "index " + std::to_string(index) + " out of range (" +
-                               str(vertexCount) + " vertices)");
+        return fail(where, "index " + std::to_string(index) + " out of range (" + str(vertexCount) +
+                               " vertices)");
   } else {
     in.resize(vertexCount);
     for (std::size_t i = 0; i < vertexCount; ++i) in[i] = std::uint32_t(i);
@@ -1061,18 +1089,13 @@ Status Importer::buildClips() {
   return Ok{};
 }
 
-Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t channelIndex,
-                              const std::string& where, Clip& clip) {
-  const tinygltf::AnimationChannel& src = anim.channels[channelIndex];
-  if (src.sampler < 0 || std::size_t(src.sampler) >= anim.samplers.size())
-    return fail(where, "sampler " + str(src.sampler) + " does not exist");
-  if (src.target_node < 0) return Ok{};  // targets something other than a node (extensions)
-  if (std::size_t(src.target_node) >= m_.nodes.size())
-    return fail(where, "target node " + str(src.target_node) + " does not exist");
-  Channel out;
-  out.node = nodeMap_[std::size_t(src.target_node)];
-  AccessorSpec spec{TINYGLTF_TYPE_VEC3, kF32};
+// Resolves a channel's target into `out` (node, path, components) and the accessor spec of its
+// output. False (with a warning) for targets the engine does not animate.
+bool Importer::channelTarget(const tinygltf::AnimationChannel& src, const std::string& where,
+                             Channel& out, AccessorSpec& spec) const {
   const std::uint32_t anyNormalized = kF32 | kI8 | kU8 | kI16 | kU16;
+  out.node = nodeMap_[std::size_t(src.target_node)];
+  spec = {TINYGLTF_TYPE_VEC3, kF32};
   if (src.target_path == "translation") {
     out.path = ChannelPath::kTranslation, out.components = 3;
   } else if (src.target_path == "scale") {
@@ -1085,15 +1108,29 @@ Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t chann
     if (slot == kNoIndex) {
       VANTAGE_WARN("%s: %s: weights of a node without morph targets, skipped", name_.c_str(),
                    where.c_str());
-      return Ok{};
+      return false;
     }
     out.path = ChannelPath::kWeights, out.components = c_.morphSlots[slot].targetCount;
     spec = {TINYGLTF_TYPE_SCALAR, anyNormalized};
   } else {
     VANTAGE_WARN("%s: %s: path '%s' not supported, skipped", name_.c_str(), where.c_str(),
                  src.target_path.c_str());
-    return Ok{};
+    return false;
   }
+  return true;
+}
+
+Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t channelIndex,
+                              const std::string& where, Clip& clip) {
+  const tinygltf::AnimationChannel& src = anim.channels[channelIndex];
+  if (src.sampler < 0 || std::size_t(src.sampler) >= anim.samplers.size())
+    return fail(where, "sampler " + str(src.sampler) + " does not exist");
+  if (src.target_node < 0) return Ok{};  // targets something other than a node (extensions)
+  if (std::size_t(src.target_node) >= m_.nodes.size())
+    return fail(where, "target node " + str(src.target_node) + " does not exist");
+  Channel out;
+  AccessorSpec spec;
+  if (!channelTarget(src, where, out, spec)) return Ok{};
   const tinygltf::AnimationSampler& sampler = anim.samplers[std::size_t(src.sampler)];
   if (sampler.interpolation == "LINEAR") {
     out.interpolation = Interpolation::kLinear;
@@ -1107,8 +1144,7 @@ Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t chann
   Result<std::vector<float>> times =
       readFloats(sampler.input, where + ": input", {TINYGLTF_TYPE_SCALAR, kF32});
   if (!times.ok()) return times.error();
-  if (!std::is_sorted(times->begin(), times->end()))
-    return fail(where, "key times decrease");
+  if (!std::is_sorted(times->begin(), times->end())) return fail(where, "key times decrease");
   Result<std::vector<float>> values = readFloats(sampler.output, where + ": output", spec);
   if (!values.ok()) return values.error();
   const std::size_t perKey =
@@ -1180,8 +1216,8 @@ Result<Character> importGltfFromMemory(std::span<const std::uint8_t> bytes,
 
   tinygltf::TinyGLTF loader;
   FsContext fsContext{baseDir, {}};
-  loader.SetFsCallbacks({&fsFileExists, &fsExpandFilePath, &fsReadWholeFile, &fsWriteWholeFile,
-                         &fsContext});
+  loader.SetFsCallbacks(
+      {&fsFileExists, &fsExpandFilePath, &fsReadWholeFile, &fsWriteWholeFile, &fsContext});
   ImageContext imageContext{options.loadImages};
   loader.SetImageLoader(&loadImageCallback, &imageContext);
   tinygltf::Model model;
@@ -1189,11 +1225,11 @@ Result<Character> importGltfFromMemory(std::span<const std::uint8_t> bytes,
   bool loaded = false;
   try {  // nothing may throw through the caller; tinygltf can (bad_alloc, json)
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-    loaded = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(length),
-                                                  baseDir)
-                    : loader.LoadASCIIFromString(&model, &err, &warn,
-                                                 reinterpret_cast<const char*>(data),
-                                                 unsigned(length), baseDir);
+    loaded =
+        binary
+            ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(length), baseDir)
+            : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                         unsigned(length), baseDir);
   } catch (const std::exception& e) {
     return Error{name + ": cannot parse glTF (" + oneLine(e.what()) + ")"};
   }
