@@ -3,7 +3,14 @@
 vantage_add_library(core SOURCES core/log.cpp core/file.cpp DEPENDS glm::glm)
 vantage_add_library(asset SOURCES asset/character.cpp asset/gltf_import.cpp
                     DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf)
-vantage_add_library(anim SOURCES anim/pose.cpp DEPENDS vantage_asset)
+vantage_add_library(anim SOURCES anim/pose.cpp anim/ik.cpp DEPENDS vantage_asset)
+find_package(Qhull REQUIRED)
+vantage_add_library(viewspace SOURCES viewspace/view_space.cpp viewspace/hull.cpp
+                    viewspace/stencil.cpp viewspace/blend.cpp viewspace/camera_path.cpp
+                    viewspace/evaluator.cpp
+                    DEPENDS vantage_anim PRIVATE_DEPENDS Qhull::qhull_r)
+vantage_add_library(io SOURCES io/json_read.cpp io/viewspace_json.cpp
+                    DEPENDS vantage_viewspace nlohmann_json::nlohmann_json)
 vantage_add_library(gpu SOURCES gpu/context.cpp gpu/resources.cpp gpu/commands.cpp gpu/pipeline.cpp
                     gpu/swapchain.cpp gpu/image_io.cpp
                     DEPENDS vantage_core Vulkan::Vulkan glfw PRIVATE_DEPENDS vantage_stb)

@@ -11,8 +11,8 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   # windowing, math, glTF
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-  # geometry
-  libembree-dev libmeshoptimizer-dev
+  # geometry: ray casts, mesh simplification, convex hulls (Rademacher's view-sphere triangulation)
+  libembree-dev libmeshoptimizer-dev libqhull-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # windowed tests, video output, viewer UI
@@ -26,9 +26,10 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages present"
-  exit 0
+# Node.js runs the Khronos glTF validator in tests. A machine may already have a Node.js that
+# bundles npm (Debian's separate npm package would conflict with it): only install when absent.
+if ! command -v npm >/dev/null 2>&1; then
+  missing+=(nodejs npm)
 fi
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -36,8 +37,19 @@ if [ "$(id -u)" -ne 0 ]; then
 else
   SUDO=
 fi
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The glTF validator (npm package gltf-validator), pinned by tests/validator/package-lock.json.
+here=$(cd "$(dirname "$0")/.." && pwd)
+if [ -f "$here/tests/validator/package-lock.json" ] && [ ! -d "$here/tests/validator/node_modules/gltf-validator" ]; then
+  echo "setup: installing the glTF validator (npm ci)"
+  npm ci --prefix "$here/tests/validator" --no-audit --no-fund --loglevel=error
+fi
 echo "setup: done"

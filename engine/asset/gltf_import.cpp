@@ -20,13 +20,6 @@
 #include "core/file.h"
 #include "core/log.h"
 
-// Evaluates a Status/Result expression and returns its Error from the enclosing function.
-#define VANTAGE_TRY(expr)                                              \
-  do {                                                                 \
-    auto vantage_try_result_ = (expr);                                 \
-    if (!vantage_try_result_.ok()) return vantage_try_result_.error(); \
-  } while (0)
-
 namespace vantage {
 namespace {
 
@@ -494,7 +487,7 @@ Result<AccessorView> Importer::viewAccessor(int index, const std::string& where,
                             std::to_string(need) + " bytes, has " + str(bytes->size()) + ")");
     v.data = bytes->data() + a.byteOffset;
   }
-  if (a.sparse.isSparse) VANTAGE_TRY(viewSparse(a, self, v));
+  if (a.sparse.isSparse) VANTAGE_RETURN_IF_ERROR(viewSparse(a, self, v));
   return v;
 }
 
@@ -602,7 +595,7 @@ Status Importer::buildNodes() {
     if (node.skin >= 0 && std::size_t(node.skin) >= m_.skins.size())
       return fail(where, "skin " + str(node.skin) + " does not exist");
   }
-  VANTAGE_TRY(orderNodes(parent));
+  VANTAGE_RETURN_IF_ERROR(orderNodes(parent));
   for (std::uint32_t i = 0; i < c_.nodes.size(); ++i) {
     Result<Transform> rest = nodeTransform(int(c_.nodes[i].sourceIndex));
     if (!rest.ok()) return rest.error();
@@ -830,10 +823,10 @@ Status Importer::buildMeshes() {
     inst.sourceNode = src;
     inst.mesh = node.mesh;
     inst.skin = node.skin;
-    VANTAGE_TRY(makeMorphSlot(inst));
+    VANTAGE_RETURN_IF_ERROR(makeMorphSlot(inst));
     const tinygltf::Mesh& mesh = m_.meshes[std::size_t(node.mesh)];
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-      VANTAGE_TRY(emitPrimitive(inst, int(p)));
+      VANTAGE_RETURN_IF_ERROR(emitPrimitive(inst, int(p)));
   }
   return Ok{};
 }
@@ -898,9 +891,9 @@ Status Importer::emitPrimitive(const MeshInstance& inst, int primIndex) {
   std::vector<Vertex> verts(count);
   for (std::size_t v = 0; v < count; ++v) verts[v].position = glm::make_vec3(pos->data() + v * 3);
   bool hasNormals = false;
-  VANTAGE_TRY(readSurface(prim, where, verts, &hasNormals));
+  VANTAGE_RETURN_IF_ERROR(readSurface(prim, where, verts, &hasNormals));
   if (inst.skin >= 0) {
-    VANTAGE_TRY(readSkinning(prim, where, inst, verts));
+    VANTAGE_RETURN_IF_ERROR(readSkinning(prim, where, inst, verts));
   } else {  // rigid: follows its node through one palette entry
     Result<std::uint32_t> e = paletteEntry(inst.node, glm::mat4(1.0f));
     if (!e.ok()) return e.error();
@@ -920,7 +913,7 @@ Status Importer::emitPrimitive(const MeshInstance& inst, int primIndex) {
   Result<std::uint32_t> material = primitiveMaterial(prim.material, where);
   if (!material.ok()) return material.error();
   out.material = *material;
-  VANTAGE_TRY(readMorphTargets(prim, where, inst, count));
+  VANTAGE_RETURN_IF_ERROR(readMorphTargets(prim, where, inst, count));
   c_.vertices.insert(c_.vertices.end(), verts.begin(), verts.end());
   for (std::uint32_t index : *tris) c_.indices.push_back(out.firstVertex + index);
   c_.primitives.push_back(out);
@@ -1081,7 +1074,7 @@ Status Importer::buildClips() {
     Clip clip;
     clip.name = anim.name.empty() ? "animation_" + str(a) : anim.name;
     for (std::size_t ch = 0; ch < anim.channels.size(); ++ch)
-      VANTAGE_TRY(buildChannel(anim, ch, "animation " + str(a) + " channel " + str(ch), clip));
+      VANTAGE_RETURN_IF_ERROR(buildChannel(anim, ch, "animation " + str(a) + " channel " + str(ch), clip));
     for (const Channel& channel : clip.channels)
       clip.duration = std::max(clip.duration, channel.times.back());
     c_.clips.push_back(std::move(clip));
@@ -1163,12 +1156,12 @@ Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t chann
 
 Result<Character> Importer::run() {
   c_.sourcePath = name_;
-  VANTAGE_TRY(buildNodes());
-  VANTAGE_TRY(validateSkins());
-  VANTAGE_TRY(buildImages());
-  VANTAGE_TRY(buildMaterials());
-  VANTAGE_TRY(buildMeshes());
-  VANTAGE_TRY(buildClips());
+  VANTAGE_RETURN_IF_ERROR(buildNodes());
+  VANTAGE_RETURN_IF_ERROR(validateSkins());
+  VANTAGE_RETURN_IF_ERROR(buildImages());
+  VANTAGE_RETURN_IF_ERROR(buildMaterials());
+  VANTAGE_RETURN_IF_ERROR(buildMeshes());
+  VANTAGE_RETURN_IF_ERROR(buildClips());
   return std::move(c_);
 }
 

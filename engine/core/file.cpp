@@ -23,15 +23,18 @@ Result<std::vector<std::uint8_t>> readFile(const std::string& path) {
   return bytes;
 }
 
-Result<std::string> resolveConfined(const std::string& baseDir, const std::string& relative) {
+Result<std::string> resolveWithin(const std::string& root, const std::string& fromDir,
+                                  const std::string& relative) {
   if (relative.empty()) return Error{"empty path"};
   const fs::path rel(relative);
   if (rel.is_absolute() || rel.has_root_name())
     return Error{"'" + relative + "': absolute paths are not allowed in assets"};
   std::error_code ec;
-  const fs::path base = fs::weakly_canonical(fs::absolute(baseDir.empty() ? "." : baseDir), ec);
-  if (ec) return Error{"'" + baseDir + "': cannot resolve folder"};
-  const fs::path full = fs::weakly_canonical(base / rel, ec);
+  const fs::path base = fs::weakly_canonical(fs::absolute(root.empty() ? "." : root), ec);
+  if (ec) return Error{"'" + root + "': cannot resolve folder"};
+  const fs::path from = fs::absolute(fromDir.empty() ? "." : fromDir, ec);
+  if (ec) return Error{"'" + fromDir + "': cannot resolve folder"};
+  const fs::path full = fs::weakly_canonical(from / rel, ec);
   if (ec) return Error{"'" + relative + "': cannot resolve path"};
   // Compare component-wise: `full` must start with every component of `base`.
   auto b = base.begin(), f = full.begin();
@@ -40,6 +43,10 @@ Result<std::string> resolveConfined(const std::string& baseDir, const std::strin
       return Error{"'" + relative + "': path leads outside the asset's folder"};
   }
   return full.string();
+}
+
+Result<std::string> resolveConfined(const std::string& baseDir, const std::string& relative) {
+  return resolveWithin(baseDir, baseDir, relative);
 }
 
 }  // namespace vantage

@@ -20,4 +20,9 @@ Result<std::vector<std::uint8_t>> readFile(const std::string& path);
 // resolution. Absolute paths, "..", and links leading outside are errors.
 Result<std::string> resolveConfined(const std::string& baseDir, const std::string& relative);
 
+// Resolves `relative` against `fromDir` and requires the result to stay inside `root` (a folder
+// that contains fromDir, e.g. a project's asset root given with --asset-root).
+Result<std::string> resolveWithin(const std::string& root, const std::string& fromDir,
+                                  const std::string& relative);
+
 }  // namespace vantage

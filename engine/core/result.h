@@ -57,3 +57,16 @@ struct Ok {};
 using Status = Result<Ok>;
 
 }  // namespace vantage
+
+// `VANTAGE_TRY(x, expr);` evaluates a Result-returning expr into `x` and returns its Error from
+// the enclosing function on failure.
+#define VANTAGE_TRY(var, expr) \
+  auto var = (expr);           \
+  if (!var) return var.error()
+
+// `VANTAGE_RETURN_IF_ERROR(expr);` returns the Error of a failed Status/Result expression.
+#define VANTAGE_RETURN_IF_ERROR(expr)                                  \
+  do {                                                                 \
+    auto vantage_try_result_ = (expr);                                 \
+    if (!vantage_try_result_.ok()) return vantage_try_result_.error(); \
+  } while (0)

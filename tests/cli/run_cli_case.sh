@@ -54,6 +54,23 @@ case $case_name in
   bad_size) expect 2 '' "" -- render "$fig" --out "$work/x.png" --size 12xfoo ;;
   unknown_option) expect 2 '' "" -- render "$fig" --out "$work/x.png" --frobnicate ;;
   unknown_clip) expect 1 'no clip' "$fig" -- render "$fig" --out "$work/x.png" --clip Dance ;;
+  pose_json)
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    expect 0 '' "" -- pose "$vs" --camera 0,1,2.5 --json
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); s=d["stencil"]; assert s[0]["view"]=="front" and abs(s[0]["weight"]-1)<1e-6, s; assert len(d["joints"])>=19' "$out" ||
+      fail "pose --json output is wrong" ;;
+  pose_camera_at_lookat)
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    expect 1 'look-at point' "$vs" -- pose "$vs" --camera 0,1,0 ;;
+  pose_barycentric_needs_sphere)
+    vs=$(dirname "$assets")/viewspaces/high_jump_1b.json
+    expect 1 'single view sphere' "$vs" -- pose "$vs" --camera 0,1,3 --weights barycentric ;;
+  pose_bad_weights)
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    expect 2 '' "" -- pose "$vs" --camera 0,1,3 --weights smooth ;;
+  render_viewspace)
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    expect 0 'wrote' "" -- render "$vs" --camera 1,1.5,3 --out "$work/vs.png" --size 96x96 ;;
   view_xvfb)
     # A real window on a virtual X server: 40 frames with a resize at frame 10, validation on.
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$fig" --size 320x240 --frames 40 \

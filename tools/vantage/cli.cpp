@@ -73,3 +73,23 @@ Result<Size> parseSize(const std::string& flag, const std::string& text) {
 }
 
 }  // namespace vantage::cli
+
+namespace vantage::cli {
+
+Result<glm::vec3> parseVec3(const std::string& flag, const std::string& text) {
+  glm::vec3 v(0.0f);
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = text.find(',', start);
+    const bool last = i == 2;
+    if (last != (comma == std::string::npos))
+      return Error{flag + " '" + text + "': expected X,Y,Z"};
+    auto f = parseFloat(flag, text.substr(start, last ? std::string::npos : comma - start));
+    if (!f) return Error{flag + " '" + text + "': expected X,Y,Z with finite numbers"};
+    v[i] = *f;
+    start = comma + 1;
+  }
+  return v;
+}
+
+}  // namespace vantage::cli

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "core/result.h"
 
 namespace vantage::cli {
@@ -38,4 +40,9 @@ struct Size {
 };
 Result<Size> parseSize(const std::string& flag, const std::string& text);
 
+}  // namespace vantage::cli
+
+namespace vantage::cli {
+// "X,Y,Z" -> vec3 (finite numbers).
+Result<glm::vec3> parseVec3(const std::string& flag, const std::string& text);
 }  // namespace vantage::cli

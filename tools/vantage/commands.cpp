@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -16,8 +17,10 @@
 #include "gpu/context.h"
 #include "gpu/image_io.h"
 #include "gpu/swapchain.h"
+#include "io/viewspace_json.h"
 #include "render/character_renderer.h"
 #include "render/target.h"
+#include "viewspace/evaluator.h"
 
 namespace vantage::cli {
 namespace {
@@ -106,45 +109,133 @@ Result<Character> loadCharacter(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// What one headless render draws: a posed character seen by a camera.
+struct Shot {
+  const Character* character = nullptr;
+  std::vector<glm::mat4> palette;
+  std::vector<float> morphWeights;
+  render::Camera camera;
+  std::string description;  // for the timing line
+};
+
+// A glTF character posed by --clip/--time, framed automatically.
+Result<Shot> clipShot(const Character& c, const Args& args, float aspect, PosedCharacter& posed) {
+  float time = 0.0f;
+  if (auto t = args.get("--time")) {
+    VANTAGE_TRY(v, parseFloat("--time", *t));
+    time = *v;
+  }
+  VANTAGE_TRY(clip, chooseClip(c, args));
+  poseAt(c, *clip, time, posed, true);
+  Shot shot;
+  shot.character = &c;
+  shot.palette = posed.palette;
+  shot.morphWeights = posed.pose.morphWeights;
+  shot.camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect);
+  shot.description = "clip " + (*clip == kNoIndex ? std::string("none") : c.clips[*clip].name) +
+                     ", t = " + std::to_string(time) + " s";
+  return shot;
+}
+
+// A view space seen by --camera (default: its first key view at its first station): the pose is
+// the one the view space gives that very camera.
+Result<Shot> viewSpaceShot(const LoadedViewSpace& loaded, const Args& args) {
+  const ViewSpace& vs = loaded.viewSpace;
+  const KeyView& first = vs.keyViews()[0];
+  glm::vec3 lookAt = args.get("--camera") ? vs.defaultLookAt() : first.lookAt;
+  if (auto l = args.get("--look-at")) {
+    VANTAGE_TRY(v, parseVec3("--look-at", *l));
+    lookAt = *v;
+  }
+  glm::vec3 position = first.lookAt - vs.stations()[first.firstStation].distance * first.direction;
+  if (auto c = args.get("--camera")) {
+    VANTAGE_TRY(v, parseVec3("--camera", *c));
+    position = *v;
+  }
+  float time = first.time;
+  if (auto t = args.get("--time")) {
+    VANTAGE_TRY(v, parseFloat("--time", *t));
+    time = *v;
+  }
+  VANTAGE_TRY(camera, cameraLookingAt(position, lookAt, time));
+  Evaluation eval;
+  prepareEvaluation(*loaded.character, eval);
+  evaluate(*loaded.character, vs, *camera, loaded.stencil, eval);
+  Shot shot;
+  shot.character = loaded.character.get();
+  shot.palette = eval.palette;
+  shot.morphWeights = eval.pose.morphWeights;
+  shot.camera.position = position;
+  shot.camera.target = lookAt;
+  shot.camera.nearPlane = std::max(0.01f, 0.02f * camera->distance);
+  shot.camera.farPlane = 100.0f * std::max(1.0f, camera->distance);
+  shot.description = "view-space camera at distance " + std::to_string(camera->distance);
+  return shot;
+}
+
+bool isJson(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+}  // namespace
+
 int runRender(int argc, char** argv) {
-  auto args = parse(argc, argv, 2, {"--out", "--clip", "--time", "--size", "--device"},
+  auto args = parse(argc, argv, 2,
+                    {"--out", "--clip", "--time", "--size", "--device", "--camera", "--look-at",
+                     "--asset-root"},
                     {"--validation"});
   if (!args) return usageError("render", args.error().message);
   if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
   auto out = args->get("--out");
   if (!out) return usageError("render", "--out OUT.png is required");
-  float time = 0.0f;
-  if (auto t = args->get("--time")) {
-    auto v = parseFloat("--time", *t);
-    if (!v) return usageError("render", v.error().message);
-    time = *v;
-  }
   Size size{1024, 1024};
   if (auto s = args->get("--size")) {
     auto v = parseSize("--size", *s);
     if (!v) return usageError("render", v.error().message);
     size = *v;
   }
+  const float aspect = float(size.width) / float(size.height);
+  const std::string& input = args->positional[0];
 
-  auto character = loadCharacter(args->positional[0]);
-  if (!character) return inputError(character.error());
-  auto clip = chooseClip(*character, *args);
-  if (!clip) return inputError(clip.error());
+  // Usage errors in flags are reported before any file is read.
+  for (const char* flag : {"--time"})
+    if (auto v = args->get(flag); v && !parseFloat(flag, *v))
+      return usageError("render", parseFloat(flag, *v).error().message);
+  for (const char* flag : {"--camera", "--look-at"})
+    if (auto v = args->get(flag); v && !parseVec3(flag, *v))
+      return usageError("render", parseVec3(flag, *v).error().message);
+
+  std::optional<Character> character;
+  std::optional<LoadedViewSpace> viewSpace;
+  PosedCharacter posed;
+  Result<Shot> shot = Error{""};
+  if (isJson(input)) {
+    ViewSpaceLoadOptions options;
+    options.assetRoot = args->get("--asset-root").value_or("");
+    auto loaded = loadViewSpace(input, options);
+    if (!loaded) return inputError(loaded.error());
+    viewSpace = std::move(loaded).value();
+    shot = viewSpaceShot(*viewSpace, *args);
+    if (!shot) return inputError(Error{input + ": " + shot.error().message});
+  } else {
+    auto loaded = loadCharacter(input);
+    if (!loaded) return inputError(loaded.error());
+    character = std::move(loaded).value();
+    shot = clipShot(*character, *args, aspect, posed);
+    if (!shot) return inputError(shot.error());
+  }
 
   Stopwatch sw;
-  PosedCharacter posed;
-  poseAt(*character, *clip, time, posed, true);
-
   auto ctx = makeContext(*args, false);
   if (!ctx) return inputError(ctx.error());
   gpu::Context& gpu = **ctx;
   render::OffscreenTarget target(gpu, {size.width, size.height});
-  render::CharacterRenderer renderer(gpu, *character, target.colorFormat(), render::kDepthFormat,
-                                     1);
-  const float aspect = float(size.width) / float(size.height);
-  const render::Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect);
-  renderer.update(0, posed.palette, posed.pose.morphWeights,
-                  render::makeFrameUniforms(camera, aspect, render::Lighting{}));
+  render::CharacterRenderer renderer(gpu, *shot->character, target.colorFormat(),
+                                     render::kDepthFormat, 1);
+  renderer.update(0, shot->palette, shot->morphWeights,
+                  render::makeFrameUniforms(shot->camera, aspect, render::Lighting{}));
   gpu.submitAndWait([&](VkCommandBuffer cb) {
     renderer.recordSkin(cb, 0);
     target.begin(cb, kBackground);
@@ -154,10 +245,8 @@ int runRender(int argc, char** argv) {
   const std::vector<std::uint8_t> pixels = target.pixels();
   if (auto st = gpu::writePng(*out, size.width, size.height, pixels); !st)
     return inputError(st.error());
-  VANTAGE_INFO("wrote %s (%ux%u, clip %s, t = %.3f s) in %.1f ms", out->c_str(), size.width,
-               size.height,
-               *clip == kNoIndex ? "none" : character->clips[*clip].name.c_str(), time,
-               sw.elapsedMs());
+  VANTAGE_INFO("wrote %s (%ux%u, %s) in %.1f ms", out->c_str(), size.width, size.height,
+               shot->description.c_str(), sw.elapsedMs());
   return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
 }
 

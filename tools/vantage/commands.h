@@ -7,5 +7,6 @@ int runRender(int argc, char** argv);
 int runValidate(int argc, char** argv);
 int runView(int argc, char** argv);
 int runDevices(int argc, char** argv);
+int runPose(int argc, char** argv);
 
 }  // namespace vantage::cli

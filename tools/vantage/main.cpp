@@ -17,6 +17,9 @@ const char kUsage[] =
     "  validate FILE        check a glTF file; prints a summary, exit 1 on errors\n"
     "  view INPUT [--clip NAME|INDEX] [--size WxH] [--frames N]\n"
     "         open a window and play the character's clip\n"
+    "  pose VIEWSPACE.json --camera X,Y,Z [--look-at X,Y,Z] [--time T]\n"
+    "       [--weights continuous|barycentric|inverse-distance] [-r N] [--json] [--asset-root DIR]\n"
+    "         evaluate a view space for one camera: print the stencil and the blended pose\n"
     "  devices              list Vulkan devices\n"
     "  --version            print the version\n"
     "\n"
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
   if (command == "validate") return runValidate(argc, argv);
   if (command == "view") return runView(argc, argv);
   if (command == "devices") return runDevices(argc, argv);
+  if (command == "pose") return runPose(argc, argv);
   std::fprintf(stderr, "vantage: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return kExitUsage;
 }

@@ -1,0 +1,106 @@
+#include "viewspace/camera_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace vantage {
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The interpolated quantities of a keyframe, as one vector: look-at, direction, distance, time.
+struct State {
+  glm::vec3 lookAt, direction;
+  float distance, sampleTime;
+};
+
+State stateOf(const CameraKey& k) {
+  return {k.camera.lookAt, k.camera.direction, k.camera.distance, k.camera.time};
+}
+
+State add(const State& a, const State& b, float s) {  // a + s b
+  return {a.lookAt + s * b.lookAt, a.direction + s * b.direction, a.distance + s * b.distance,
+          a.sampleTime + s * b.sampleTime};
+}
+
+State sub(const State& a, const State& b) { return add(a, b, -1.0f); }
+
+State scale(const State& a, float s) {
+  return {s * a.lookAt, s * a.direction, s * a.distance, s * a.sampleTime};
+}
+
+}  // namespace
+
+Result<CameraPath> CameraPath::create(std::vector<CameraKey> keys) {
+  if (keys.size() < 2)
+    return Error{"keys: a camera path needs at least 2 keyframes (has " +
+                 std::to_string(keys.size()) + ")"};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string path = "keys[" + std::to_string(i) + "]";
+    CameraKey& k = keys[i];
+    if (!std::isfinite(k.time) || !finite(k.camera.lookAt) || !finite(k.camera.direction) ||
+        !std::isfinite(k.camera.distance) || !std::isfinite(k.camera.time))
+      return Error{path + ": non-finite value"};
+    if (i > 0 && k.time <= keys[i - 1].time)
+      return Error{path + ".time: keyframe times must be strictly increasing"};
+    const float len = glm::length(k.camera.direction);
+    if (len < 1e-6f) return Error{path + ".direction: zero-length direction"};
+    k.camera.direction /= len;
+    if (k.camera.distance < 0.0f) return Error{path + ".distance: must be >= 0"};
+  }
+  CameraPath p;
+  p.keys_ = std::move(keys);
+  return p;
+}
+
+CameraPath CameraPath::throughKeyViews(const ViewSpace& vs, float secondsPerKey, float distance) {
+  std::vector<CameraKey> keys;
+  const auto& views = vs.keyViews();
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const KeyView& k = views[i];
+    CameraKey key;
+    key.time = static_cast<float>(i) * secondsPerKey;
+    const float d = distance > 0.0f ? distance : vs.stations()[k.firstStation].distance;
+    key.camera = {k.lookAt, k.direction, d, k.time};
+    keys.push_back(key);
+  }
+  if (keys.size() == 1) {  // a single key view: a path that stays there
+    keys.push_back(keys[0]);
+    keys[1].time = secondsPerKey;
+  }
+  return std::move(create(std::move(keys))).value();
+}
+
+ViewCamera CameraPath::evaluate(float t) const {
+  const std::size_t n = keys_.size();
+  if (!(t > keys_.front().time)) return keys_.front().camera;
+  if (t >= keys_.back().time) return keys_.back().camera;
+  const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
+                                   [](float v, const CameraKey& k) { return v < k.time; });
+  const std::size_t i = static_cast<std::size_t>(it - keys_.begin()) - 1;  // keys_[i].time <= t
+  // Catmull-Rom tangents for non-uniform spacing; one-sided at the ends.
+  auto tangent = [&](std::size_t k) {
+    const std::size_t lo = k > 0 ? k - 1 : k, hi = k + 1 < n ? k + 1 : k;
+    return scale(sub(stateOf(keys_[hi]), stateOf(keys_[lo])),
+                 1.0f / (keys_[hi].time - keys_[lo].time));
+  };
+  const float t0 = keys_[i].time, t1 = keys_[i + 1].time, h = t1 - t0;
+  const float s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
+  const float h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+              h11 = s3 - s2;
+  State r = scale(stateOf(keys_[i]), h00);
+  r = add(r, tangent(i), h10 * h);
+  r = add(r, stateOf(keys_[i + 1]), h01);
+  r = add(r, tangent(i + 1), h11 * h);
+  ViewCamera c;
+  c.lookAt = r.lookAt;
+  const float len = glm::length(r.direction);
+  // Opposite neighbouring directions could cancel: keep the segment's start direction then.
+  c.direction = len > 1e-6f ? r.direction / len : keys_[i].camera.direction;
+  c.distance = std::max(r.distance, 0.0f);
+  c.time = r.sampleTime;
+  return c;
+}
+
+}  // namespace vantage
