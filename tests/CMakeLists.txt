@@ -22,6 +22,18 @@ endfunction()
 
 vantage_add_test(vantage_asset_tests SOURCES asset_test.cpp DEPENDS vantage_asset LABELS cpu)
 vantage_add_test(vantage_anim_tests SOURCES anim_test.cpp DEPENDS vantage_anim LABELS cpu)
+add_subdirectory(benchmarks)
+
+# The shipped view spaces follow the documented JSON Schema; a violating file is rejected.
+file(GLOB sample_viewspaces ${PROJECT_SOURCE_DIR}/demos/viewspaces/*.json)
+add_test(NAME schema.viewspace_samples
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
+                 ${PROJECT_SOURCE_DIR}/docs/viewspace.schema.json ${sample_viewspaces})
+add_test(NAME schema.viewspace_rejects_violation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py --expect-invalid
+                 ${PROJECT_SOURCE_DIR}/docs/viewspace.schema.json
+                 ${VANTAGE_TEST_DATA_DIR}/bad/viewspace_schema_violation.json)
+set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 
@@ -42,4 +54,24 @@ if(XVFB_RUN)
            COMMAND bash ${cli_script} view_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli.view_window_xvfb PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
+endif()
+
+vantage_add_test(vantage_humanoid_tests SOURCES humanoid_test.cpp DEPENDS vantage_humanoid vantage_asset LABELS cpu)
+
+# The Khronos glTF validator on what vantage-humanoid writes; fails on any error or warning.
+# Registered only where Node.js and the validator (npm ci --prefix tests/validator) exist at
+# configure time.
+find_program(NODE_EXECUTABLE node)
+set(validator_dir ${CMAKE_CURRENT_SOURCE_DIR}/validator)
+if(NODE_EXECUTABLE AND EXISTS ${validator_dir}/node_modules/gltf-validator)
+  set(humanoid_work ${CMAKE_CURRENT_BINARY_DIR}/humanoid_work)
+  add_test(NAME validator.humanoid_glb
+           COMMAND bash ${validator_dir}/check_humanoid.sh $<TARGET_FILE:vantage-humanoid>
+                   ${NODE_EXECUTABLE} ${humanoid_work}/default.glb)
+  add_test(NAME validator.humanoid_gltf
+           COMMAND bash ${validator_dir}/check_humanoid.sh $<TARGET_FILE:vantage-humanoid>
+                   ${NODE_EXECUTABLE} ${humanoid_work}/varied.gltf --height 1.2 --head-size 1.5
+                   --limb-thickness 1.6 --leg-length 0.7 --shirt 0.6,0.1,0.05)
+  set_tests_properties(validator.humanoid_glb validator.humanoid_gltf
+                       PROPERTIES LABELS "cpu;validator" TIMEOUT 120)
 endif()

@@ -2,3 +2,4 @@ add_executable(vantage vantage/main.cpp vantage/commands.cpp vantage/cli.cpp van
 target_link_libraries(vantage PRIVATE vantage_render vantage_io)
 target_compile_definitions(vantage PRIVATE VANTAGE_VERSION="${PROJECT_VERSION}")
 vantage_target_warnings(vantage)
+add_subdirectory(humanoid)

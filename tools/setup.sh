@@ -15,8 +15,8 @@ packages=(
   libembree-dev libmeshoptimizer-dev libqhull-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # windowed tests, video output, viewer UI
-  xvfb xauth ffmpeg libimgui-dev
+  # windowed tests, video output, viewer UI, JSON Schema checks of shipped files
+  xvfb xauth ffmpeg libimgui-dev python3-jsonschema
 )
 
 missing=()
