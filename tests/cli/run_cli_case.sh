@@ -68,6 +68,14 @@ case $case_name in
   pose_bad_weights)
     vs=$(dirname "$assets")/viewspaces/sphere_1a.json
     expect 2 '' "" -- pose "$vs" --camera 0,1,3 --weights smooth ;;
+  pose_bad_viewspace)
+    # The character lies outside the file's folder: allowed only under --asset-root, and then
+    # the JSON error names its path.
+    f=$data/bad/viewspace_zero_direction.json root=$(cd "$data/../.." && pwd)
+    expect 1 'samples\[0\]\.views\[1\]\.direction: zero-length direction' "$f" -- pose "$f" --camera 0,1,3 --asset-root "$root" ;;
+  pose_asset_escape)
+    f=$data/bad/viewspace_zero_direction.json
+    expect 1 'character: .*outside' "$f" -- pose "$f" --camera 0,1,3 ;;
   render_viewspace)
     vs=$(dirname "$assets")/viewspaces/sphere_1a.json
     expect 0 'wrote' "" -- render "$vs" --camera 1,1.5,3 --out "$work/vs.png" --size 96x96 ;;
