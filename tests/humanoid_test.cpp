@@ -42,10 +42,8 @@ std::vector<Variant> variants() {
   return {{"default", {}}, {"tall", tall}, {"stocky", stocky}};
 }
 
-// Encodes the model and imports it back; `sceneNode` replaces the LOD node in the scene (the
-// importer draws only what the scene reaches, and LOD1/LOD2 are outside it by design).
-Character roundTrip(tinygltf::Model model, hm::Container container, int lod = 0) {
-  if (lod != 0) model.scenes[0].nodes[1] = hm::kJointCount + lod;
+// Encodes the model and imports it back.
+Character roundTrip(const tinygltf::Model& model, hm::Container container) {
   auto bytes = hm::encode(model, container);
   EXPECT_TRUE(bytes.ok());
   auto c = vantage::importGltfFromMemory(*bytes, "", "humanoid");
@@ -136,22 +134,29 @@ TEST_P(HumanoidTest, FeetOnTheFloorHeadAtHeightFacingPlusZ) {
 TEST_P(HumanoidTest, EveryLodHasUnitNormalsNormalisedWeightsAndClosedParts) {
   auto model = hm::build(GetParam().params);
   ASSERT_TRUE(model.ok());
+  // The importer follows MSFT_lod: one import yields every level, tagged Primitive::lod.
+  const Character c = roundTrip(*model, hm::Container::kGlb);
+  ASSERT_EQ(c.lodCount, std::uint32_t(hm::kLodCount));
   std::size_t previous = SIZE_MAX;
   for (int lod = 0; lod < hm::kLodCount; ++lod) {
-    const Character c = roundTrip(*model, hm::Container::kGlb, lod);
-    const std::size_t triangles = c.indices.size() / 3;
+    std::size_t triangles = 0, primitives = 0;
+    for (const vantage::Primitive& prim : c.primitives) {
+      if (prim.lod != std::uint32_t(lod)) continue;
+      ++primitives;
+      triangles += prim.indexCount / 3;
+      for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v) {
+        const vantage::Vertex& vert = c.vertices[v];
+        EXPECT_NEAR(glm::length(vert.normal), 1.0f, 1e-3f);
+        EXPECT_NEAR(vert.weights.x + vert.weights.y + vert.weights.z + vert.weights.w, 1.0f, 1e-5f);
+        EXPECT_GE(glm::min(glm::min(vert.weights.x, vert.weights.y),
+                           glm::min(vert.weights.z, vert.weights.w)),
+                  0.0f);
+      }
+      EXPECT_GT(signedVolume(c, prim), 0.0) << "lod " << lod << " " << c.materials[prim.material].name;
+    }
+    EXPECT_EQ(primitives, 4u) << "lod " << lod;
     EXPECT_LT(triangles, previous) << "lod " << lod;
     previous = triangles;
-    for (const vantage::Vertex& v : c.vertices) {
-      EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
-      EXPECT_NEAR(v.weights.x + v.weights.y + v.weights.z + v.weights.w, 1.0f, 1e-5f);
-      EXPECT_GE(glm::min(glm::min(v.weights.x, v.weights.y), glm::min(v.weights.z, v.weights.w)),
-                0.0f);
-    }
-    ASSERT_EQ(c.primitives.size(), 4u);
-    for (const vantage::Primitive& prim : c.primitives)
-      EXPECT_GT(signedVolume(c, prim), 0.0)
-          << "lod " << lod << " " << c.materials[prim.material].name;
   }
 }
 

@@ -67,6 +67,9 @@ struct Primitive {
   // Deltas of target k for local vertex v: morphDeltas[firstDelta + k * vertexCount + v].
   std::uint32_t firstDelta = 0;
   std::uint32_t meshIndex = 0;  // source glTF mesh index (for messages)
+  // Level of detail: 0 is the mesh itself (what a plain render draws); k >= 1 is the k-th
+  // coarser alternative (glTF MSFT_lod), drawn only by LOD-aware renderers.
+  std::uint32_t lod = 0;
 };
 
 struct MorphDelta {
@@ -119,6 +122,7 @@ struct Character {
   std::vector<Image> images;
   std::vector<Clip> clips;
   std::uint32_t morphWeightCount = 0;  // sum of targetCount over morphSlots
+  std::uint32_t lodCount = 1;          // 1 + the largest Primitive::lod
 
   // Index of the node with this name, or kNoIndex.
   std::uint32_t findNode(const std::string& name) const;

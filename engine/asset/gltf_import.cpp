@@ -30,6 +30,7 @@ static_assert(std::endian::native == std::endian::little, "big-endian hosts are 
 // below what would exhaust memory; they are checked before the allocation they bound.
 constexpr std::size_t kMaxAccessorCount = std::size_t{1} << 26;  // elements per accessor
 constexpr std::size_t kMaxVertices = std::size_t{1} << 26;       // over the whole character
+constexpr std::size_t kMaxLods = 4;                              // detail levels incl. the base
 constexpr std::size_t kMaxIndices = std::size_t{1} << 27;
 constexpr std::size_t kMaxMorphDeltas = std::size_t{1} << 26;
 constexpr std::size_t kMaxAnimationFloats = std::size_t{1} << 27;  // over all clips
@@ -365,6 +366,7 @@ struct MeshInstance {
   int skin = -1;
   std::uint32_t slot = kNoIndex;
   std::uint32_t targetCount = 0;
+  std::uint32_t lod = 0;  // 0: the node itself; k: its k-th MSFT_lod alternative
 };
 
 class Importer {
@@ -402,6 +404,7 @@ class Importer {
   Status buildMaterials();
   Status buildMeshes();
   Status makeMorphSlot(MeshInstance& inst);
+  Status emitLods(const MeshInstance& base, const tinygltf::Node& node);
   Status emitPrimitive(const MeshInstance& inst, int primIndex);
   Status readSurface(const tinygltf::Primitive& prim, const std::string& where,
                      std::vector<Vertex>& verts, bool* hasNormals) const;
@@ -827,6 +830,40 @@ Status Importer::buildMeshes() {
     const tinygltf::Mesh& mesh = m_.meshes[std::size_t(node.mesh)];
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
       VANTAGE_RETURN_IF_ERROR(emitPrimitive(inst, int(p)));
+    VANTAGE_RETURN_IF_ERROR(emitLods(inst, node));
+  }
+  return Ok{};
+}
+
+// MSFT_lod: node.extensions.MSFT_lod.ids lists nodes whose meshes are coarser versions of this
+// node's mesh (highest detail first). Their primitives are emitted with lod = 1, 2, ... and are
+// drawn only by LOD-aware renderers; they are skinned by the same skin, placed at this node.
+Status Importer::emitLods(const MeshInstance& base, const tinygltf::Node& node) {
+  auto ext = node.extensions.find("MSFT_lod");
+  if (ext == node.extensions.end()) return Ok{};
+  const std::string where = "node " + str(base.sourceNode) + ": MSFT_lod";
+  const tinygltf::Value& ids = ext->second.Get("ids");
+  if (!ids.IsArray()) return fail(where, "ids must be an array");
+  if (ids.ArrayLen() > kMaxLods - 1)
+    return fail(where, "more than " + str(kMaxLods - 1) + " levels");
+  for (std::size_t level = 0; level < ids.ArrayLen(); ++level) {
+    const tinygltf::Value& id = ids.Get(int(level));
+    const int lodNode = id.IsInt() ? id.Get<int>() : -1;
+    if (lodNode < 0 || std::size_t(lodNode) >= m_.nodes.size() || lodNode == base.sourceNode)
+      return fail(where, "ids[" + str(level) + "] is not another node");
+    const tinygltf::Node& alt = m_.nodes[std::size_t(lodNode)];
+    if (alt.mesh < 0 || std::size_t(alt.mesh) >= m_.meshes.size())
+      return fail(where, "node " + str(lodNode) + " has no mesh");
+    MeshInstance inst = base;
+    inst.mesh = alt.mesh;
+    inst.skin = alt.skin >= 0 ? alt.skin : base.skin;
+    inst.slot = kNoIndex;  // coarse levels carry no morph targets
+    inst.targetCount = 0;
+    inst.lod = std::uint32_t(level + 1);
+    const tinygltf::Mesh& mesh = m_.meshes[std::size_t(alt.mesh)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+      VANTAGE_RETURN_IF_ERROR(emitPrimitive(inst, int(p)));
+    c_.lodCount = std::max(c_.lodCount, inst.lod + 1);
   }
   return Ok{};
 }
@@ -909,6 +946,7 @@ Status Importer::emitPrimitive(const MeshInstance& inst, int primIndex) {
   out.indexCount = std::uint32_t(tris->size());
   out.morphSlot = inst.slot;
   out.meshIndex = std::uint32_t(inst.mesh);
+  out.lod = inst.lod;
   out.firstDelta = std::uint32_t(c_.morphDeltas.size());
   Result<std::uint32_t> material = primitiveMaterial(prim.material, where);
   if (!material.ok()) return material.error();

@@ -68,7 +68,7 @@ void CharacterRenderer::uploadStatic(const Character& c) {
                                    in.joints.z | (std::uint32_t{in.joints.w} << 16), p, 0u);
       uvs[v] = in.uv;
     }
-    draws_.push_back({src.firstIndex, src.indexCount, src.material});
+    if (src.lod == 0) draws_.push_back({src.firstIndex, src.indexCount, src.material});
   }
   std::vector<gpu::MorphDeltaGpu> deltas(c.morphDeltas.size());
   for (std::size_t i = 0; i < deltas.size(); ++i)

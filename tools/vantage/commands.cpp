@@ -134,8 +134,10 @@ Result<Shot> clipShot(const Character& c, const Args& args, float aspect, PosedC
   shot.palette = posed.palette;
   shot.morphWeights = posed.pose.morphWeights;
   shot.camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect);
+  char timeText[32];
+  std::snprintf(timeText, sizeof timeText, "%.3f", time);
   shot.description = "clip " + (*clip == kNoIndex ? std::string("none") : c.clips[*clip].name) +
-                     ", t = " + std::to_string(time) + " s";
+                     ", t = " + timeText + " s";
   return shot;
 }
 
@@ -171,7 +173,9 @@ Result<Shot> viewSpaceShot(const LoadedViewSpace& loaded, const Args& args) {
   shot.camera.target = lookAt;
   shot.camera.nearPlane = std::max(0.01f, 0.02f * camera->distance);
   shot.camera.farPlane = 100.0f * std::max(1.0f, camera->distance);
-  shot.description = "view-space camera at distance " + std::to_string(camera->distance);
+  char distanceText[32];
+  std::snprintf(distanceText, sizeof distanceText, "%.3f", camera->distance);
+  shot.description = std::string("view-space camera at distance ") + distanceText;
   return shot;
 }
 
@@ -257,9 +261,10 @@ int runValidate(int argc, char** argv) {
   auto c = importGltf(args->positional[0]);
   if (!c) return inputError(c.error());
   std::printf("%s: ok: %zu nodes, %zu palette entries, %zu vertices, %zu triangles, %zu "
-              "materials, %zu clips, %u morph weights\n",
+              "materials, %zu clips, %u morph weights, %u levels of detail\n",
               args->positional[0].c_str(), c->nodes.size(), c->palette.size(), c->vertices.size(),
-              c->indices.size() / 3, c->materials.size(), c->clips.size(), c->morphWeightCount);
+              c->indices.size() / 3, c->materials.size(), c->clips.size(), c->morphWeightCount,
+              c->lodCount);
   return kExitOk;
 }
 
