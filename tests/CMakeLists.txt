@@ -36,6 +36,7 @@ add_test(NAME schema.viewspace_rejects_violation
 set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
+vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 
 # CLI: exit codes and one-line messages for bad input, and the window path under Xvfb.
 set(cli_script ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_case.sh)

@@ -40,13 +40,13 @@ void blendJoints(const ViewSpace& vs, const BlendStencil& s, std::uint32_t first
   for (std::uint32_t j = first; j < first + count; ++j) {
     const glm::quat q0 = terms[0].pose->locals[j].rotation;
     glm::vec4 q(0.0f);
+    // Key poses are stored in one hemisphere per joint (buildViewSpace), so the sum is
+    // continuous in the weights: no per-call sign flip that could change with the nearest key.
     glm::vec3 t(0.0f), sc(0.0f);
     for (std::uint32_t i = 0; i < n; ++i) {
       const Transform& x = terms[i].pose->locals[j];
       const float w = terms[i].weight;
-      // Flip into q0's hemisphere: q and -q are the same rotation; mixing signs cancels.
-      const float sign = glm::dot(x.rotation, q0) < 0.0f ? -1.0f : 1.0f;
-      q += (w * sign) * glm::vec4(x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w);
+      q += w * glm::vec4(x.rotation.x, x.rotation.y, x.rotation.z, x.rotation.w);
       t += w * x.translation;
       sc += w * x.scale;
     }

@@ -1,7 +1,9 @@
 // Blending key poses with a stencil (the paper's equations for m_q):
 //   m = sum_k w_k [(1 - beta_k) m_{k,l} + beta_k m_{k,l+1}]
-// Rotations: weighted quaternion sum with each quaternion first flipped into the hemisphere of
-// the first, then normalised (nlerp); translations, scales and morph weights linear.
+// Rotations: weighted quaternion sum, then normalised (nlerp). buildViewSpace stores every key
+// pose's rotation of a joint in one hemisphere (that of the first pose), so q and -q never
+// cancel and the sum does not depend on which key is nearest. Translations, scales and morph
+// weights blend linearly.
 #pragma once
 
 #include "anim/pose.h"

@@ -9,25 +9,39 @@ namespace {
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// The interpolated quantities of a keyframe, as one vector: look-at, direction, distance, time.
+// The Hermite-interpolated quantities of a keyframe, as one vector (the direction is slerped).
 struct State {
-  glm::vec3 lookAt, direction;
+  glm::vec3 lookAt;
   float distance, sampleTime;
 };
 
 State stateOf(const CameraKey& k) {
-  return {k.camera.lookAt, k.camera.direction, k.camera.distance, k.camera.time};
+  return {k.camera.lookAt, k.camera.distance, k.camera.time};
 }
 
 State add(const State& a, const State& b, float s) {  // a + s b
-  return {a.lookAt + s * b.lookAt, a.direction + s * b.direction, a.distance + s * b.distance,
-          a.sampleTime + s * b.sampleTime};
+  return {a.lookAt + s * b.lookAt, a.distance + s * b.distance, a.sampleTime + s * b.sampleTime};
 }
 
 State sub(const State& a, const State& b) { return add(a, b, -1.0f); }
 
 State scale(const State& a, float s) {
-  return {s * a.lookAt, s * a.direction, s * a.distance, s * a.sampleTime};
+  return {s * a.lookAt, s * a.distance, s * a.sampleTime};
+}
+
+// The turn from unit a to unit b. Exactly opposite vectors turn about a fixed perpendicular
+// axis, so every turn is defined.
+CameraPath::Turn turnBetween(const glm::vec3& a, const glm::vec3& b) {
+  const float angle = std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f));
+  glm::vec3 axis = glm::cross(a, b);
+  if (glm::length(axis) < 1e-6f)  // parallel or opposite: a deterministic perpendicular
+    axis = glm::cross(a, std::abs(a.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+  return {glm::normalize(axis), angle};
+}
+
+// Unit a turned by fraction e of `turn` (slerp); the same expression runs in crowd_map.glsl.
+glm::vec3 turnDirection(const glm::vec3& a, const CameraPath::Turn& turn, float e) {
+  return glm::normalize(a * std::cos(e * turn.angle) + glm::cross(turn.axis, a) * std::sin(e * turn.angle));
 }
 
 }  // namespace
@@ -50,6 +64,8 @@ Result<CameraPath> CameraPath::create(std::vector<CameraKey> keys) {
     if (k.camera.distance < 0.0f) return Error{path + ".distance: must be >= 0"};
   }
   CameraPath p;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+    p.turns_.push_back(turnBetween(keys[i].camera.direction, keys[i + 1].camera.direction));
   p.keys_ = std::move(keys);
   return p;
 }
@@ -95,9 +111,10 @@ ViewCamera CameraPath::evaluate(float t) const {
   r = add(r, tangent(i + 1), h11 * h);
   ViewCamera c;
   c.lookAt = r.lookAt;
-  const float len = glm::length(r.direction);
-  // Opposite neighbouring directions could cancel: keep the segment's start direction then.
-  c.direction = len > 1e-6f ? r.direction / len : keys_[i].camera.direction;
+  // The direction turns on the sphere from key to key (slerp) with smoothstep timing: C1 with
+  // zero angular velocity at the keys, and never through a near-zero vector (opposite key views
+  // are common: front then back).
+  c.direction = turnDirection(keys_[i].camera.direction, turns_[i], h01);
   c.distance = std::max(r.distance, 0.0f);
   c.time = r.sampleTime;
   return c;

@@ -1,8 +1,9 @@
 // Camera paths P(v, d, t): keyframes of look-at point, view direction, distance and sampling
-// time over the animation's runtime t, interpolated by cubic Hermite splines with Catmull-Rom
-// tangents (C1: position and velocity continuous); the direction is interpolated as a vector and
-// renormalised. throughKeyViews() joins a view space's key viewpoints in sampling order (the
-// paper's Fig. 3).
+// time over the animation's runtime t. Look-at, distance and sampling time follow cubic Hermite
+// splines with Catmull-Rom tangents (C1); the direction turns on the unit sphere between
+// consecutive keys (slerp) with smoothstep timing, which is C1 too (zero angular velocity at the
+// keys) and defined even between opposite key views. throughKeyViews() joins a view space's key
+// viewpoints in sampling order (the paper's Fig. 3).
 #pragma once
 
 #include <vector>
@@ -36,8 +37,17 @@ class CameraPath {
   // The camera at runtime t (clamped to the path's range).
   ViewCamera evaluate(float t) const;
 
+  // The direction's turn from key i to key i + 1: unit axis and angle (radians). Precomputed so
+  // that GPU evaluation needs no inverse trigonometry.
+  struct Turn {
+    glm::vec3 axis;
+    float angle;
+  };
+  const std::vector<Turn>& turns() const { return turns_; }
+
  private:
   std::vector<CameraKey> keys_;
+  std::vector<Turn> turns_;  // keys_.size() - 1
 };
 
 }  // namespace vantage

@@ -28,19 +28,20 @@ ViewCamera sanitize(const ViewSpace& vs, ViewCamera c) {
   return c;
 }
 
-float metric(const ViewSpace& vs, const KeyView& k, const glm::vec3& envelope, float time) {
-  const glm::vec3 d = envelope - k.envelope;
-  const float dt = vs.timeScale() * (time - k.time);
+// (L - L_k) - (u - v_k) rather than (L - u) - (L_k - v_k): look-at points far from the origin
+// would otherwise cancel catastrophically in float.
+float metric(const ViewSpace& vs, const KeyView& k, const ViewCamera& c) {
+  const glm::vec3 d = (c.lookAt - k.lookAt) - (c.direction - k.direction);
+  const float dt = vs.timeScale() * (c.time - k.time);
   return std::sqrt(glm::dot(d, d) + dt * dt);
 }
 
 // The n closest keys, ascending by delta (ties by index, so the result is deterministic).
 std::uint32_t closest(const ViewSpace& vs, const ViewCamera& c, std::uint32_t n, Candidate* out) {
-  const glm::vec3 envelope = c.lookAt - c.direction;
   std::uint32_t count = 0;
   const auto& views = vs.keyViews();
   for (std::uint32_t i = 0; i < views.size(); ++i) {
-    const Candidate cand{i, metric(vs, views[i], envelope, c.time)};
+    const Candidate cand{i, metric(vs, views[i], c)};
     if (count == n && cand.delta >= out[n - 1].delta) continue;
     std::uint32_t pos = count < n ? count++ : n - 1;
     while (pos > 0 && out[pos - 1].delta > cand.delta) {
@@ -142,13 +143,12 @@ void weightsBarycentric(const ViewSpace& vs, const ViewCamera& c, BlendStencil& 
     sum += w[i];
   }
   s.count = 0;
-  const glm::vec3 envelope = c.lookAt - c.direction;
   for (int i = 0; i < 3; ++i) {
     if (w[i] == 0.0) continue;
     StencilEntry& e = s.entries[s.count++];
     e.view = ids[i];
     e.weight = static_cast<float>(w[i] / sum);
-    e.delta = metric(vs, views[ids[i]], envelope, c.time);
+    e.delta = metric(vs, views[ids[i]], c);
   }
 }
 
@@ -160,6 +160,8 @@ Result<ViewCamera> cameraLookingAt(const glm::vec3& position, const glm::vec3& l
     return Error{"camera: position, look-at and time must be finite"};
   const glm::vec3 offset = lookAt - position;
   const float distance = glm::length(offset);
+  if (!finite(offset) || !std::isfinite(distance))
+    return Error{"camera: position and look-at are too far apart"};
   if (distance < 1e-6f * std::max(1.0f, glm::length(lookAt)))
     return Error{"camera: the camera is at its look-at point (no view direction)"};
   return ViewCamera{lookAt, offset / distance, distance, time};
@@ -168,6 +170,7 @@ Result<ViewCamera> cameraLookingAt(const glm::vec3& position, const glm::vec3& l
 Status checkStencilOptions(const ViewSpace& vs, const StencilOptions& options) {
   if (options.r < 1 || options.r > kMaxStencilKeys)
     return Error{"r must be in [1, " + std::to_string(kMaxStencilKeys) + "]"};
+  // r = 1 is nearest-key selection: the pose jumps when the nearest key changes (documented).
   if (options.mode == WeightingMode::kBarycentric && !vs.isSingleViewSphere())
     return Error{vs.hullUnavailableReason()};
   return Ok{};

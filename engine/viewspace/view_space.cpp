@@ -115,7 +115,6 @@ Result<ViewSpace> buildViewSpace(ViewSpaceDesc desc) {
       k.id = kd.id;
       k.lookAt = kd.lookAt;
       k.direction = glm::normalize(kd.direction);
-      k.envelope = k.lookAt - k.direction;
       k.time = sample.time;
       k.sample = static_cast<std::uint32_t>(s);
       k.firstStation = static_cast<std::uint32_t>(vs.stations_.size());
@@ -134,6 +133,12 @@ Result<ViewSpace> buildViewSpace(ViewSpaceDesc desc) {
       ++viewCount;
     }
   }
+  // One hemisphere per joint across all key poses (q and -q are the same rotation): blends then
+  // never mix signs, whichever key is nearest.
+  for (std::size_t j = 0; j < desc.jointCount; ++j)
+    for (Pose& p : desc.poses)
+      if (glm::dot(p.locals[j].rotation, desc.poses[0].locals[j].rotation) < 0.0f)
+        p.locals[j].rotation = -p.locals[j].rotation;
   vs.poses_ = std::move(desc.poses);
   vs.poseNames_ = std::move(desc.poseNames);
   vs.sampleCount_ = static_cast<std::uint32_t>(desc.samples.size());

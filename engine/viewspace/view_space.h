@@ -60,7 +60,6 @@ struct KeyView {
   std::string id;
   glm::vec3 lookAt;
   glm::vec3 direction;     // unit
-  glm::vec3 envelope;      // lookAt - direction: the key's point on its unit view sphere
   float time;              // its sample's sampling time
   std::uint32_t sample;    // index of its sample
   std::uint32_t firstStation, stationCount;  // into ViewSpace::stations()

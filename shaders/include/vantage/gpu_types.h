@@ -99,6 +99,146 @@ struct DrawPush {
 };
 VANTAGE_CHECK_LAYOUT(DrawPush, 80);
 
+
+// ---------------------------------------------------------------------------------------------
+// Crowd pipeline (render/crowd_renderer.h): cull+map+stencil -> finalize -> blend -> draw.
+
+// Threads per work group of the crowd passes (one thread per instance / visible character).
+#define VANTAGE_CROWD_GROUP_SIZE 64
+// Stencil width limit (viewspace/stencil.h kMaxStencilKeys).
+#define VANTAGE_MAX_STENCIL 8
+// Nodes per skeleton the blend pass keeps in registers/private memory.
+#define VANTAGE_MAX_NODES 64
+// Levels of detail per archetype; draw bucket = archetype * VANTAGE_MAX_LODS + lod.
+#define VANTAGE_MAX_LODS 3
+// Weighting modes (viewspace/stencil.h WeightingMode).
+#define VANTAGE_WEIGHTS_CONTINUOUS 0u
+#define VANTAGE_WEIGHTS_BARYCENTRIC 1u
+#define VANTAGE_WEIGHTS_INVERSE_DISTANCE 2u
+// Mapping kinds (crowd/crowd.h MappingKind).
+#define VANTAGE_MAPPING_RIGID 0u
+#define VANTAGE_MAPPING_WAVE 1u
+
+struct CrowdArchetypeGpu {
+  uvec4 counts;    // x key views, y nodes, z palette entries, w hull triangles
+  uvec4 offsets;   // x first key view, y first station, z first pose transform, w first hull
+  uvec4 offsets2;  // x first node (parents), y first palette entry, z first path key, w path keys
+  uvec4 stencil;   // x r, y weighting mode, z LOD count, w first vertex colour... (unused)
+  vec4 bound;      // xyz centre (character space), w radius
+  vec4 params;     // x timeScale, y wave path start, z wave path end
+  vec4 defaultLookAt;     // xyz
+  vec4 fallbackDirection; // xyz: the first key view's direction
+};
+VANTAGE_CHECK_LAYOUT(CrowdArchetypeGpu, 128);
+
+struct KeyViewGpu {
+  vec4 lookAtTime;  // xyz look-at, w sampling time
+  vec4 direction;   // xyz unit direction
+  uvec4 stations;   // x first station (global), y station count
+};
+VANTAGE_CHECK_LAYOUT(KeyViewGpu, 48);
+
+struct StationGpu {
+  vec4 distancePose;  // x distance, y pose index (as float bits: uintBitsToFloat)
+};
+VANTAGE_CHECK_LAYOUT(StationGpu, 16);
+
+struct JointTransformGpu {
+  vec4 rotation;     // quaternion x, y, z, w
+  vec4 translation;  // xyz
+  vec4 scale;        // xyz
+};
+VANTAGE_CHECK_LAYOUT(JointTransformGpu, 48);
+
+struct PaletteEntryGpu {
+  mat4 inverseBind;
+  uvec4 node;  // x node index (within the archetype)
+};
+VANTAGE_CHECK_LAYOUT(PaletteEntryGpu, 80);
+
+struct PathKeyGpu {
+  vec4 lookAtTime;         // xyz look-at, w runtime t of the key
+  vec4 directionDistance;  // xyz unit direction, w distance
+  vec4 sampleTime;         // x sampling time
+  vec4 turn;               // the direction's turn to the next key: xyz unit axis, w angle
+};
+VANTAGE_CHECK_LAYOUT(PathKeyGpu, 64);
+
+struct InstanceGpu {
+  vec4 positionYaw;  // xyz position, w yaw (radians)
+  vec4 shape;        // x scale, y phase, z wave width, w azimuth around the wave centre
+  uvec4 info;        // x archetype, y mapping kind
+  vec4 tint;         // rgb
+};
+VANTAGE_CHECK_LAYOUT(InstanceGpu, 64);
+
+// Persistent per instance across frames: a culled character keeps its local camera.
+struct InstanceStateGpu {
+  vec4 lookAtTime;         // local camera: xyz look-at, w sampling time
+  vec4 directionDistance;  // xyz unit direction, w distance
+  uvec4 info;              // x LOD (previous frame, for hysteresis), y visible slot or VANTAGE_NONE,
+                           // z 1 once the local camera has been set
+};
+VANTAGE_CHECK_LAYOUT(InstanceStateGpu, 48);
+
+// One visible character's stencil: entries are (view, station, weight bits, beta bits).
+struct StencilGpu {
+  uvec4 header;  // x entry count, y instance index
+  uvec4 entries[VANTAGE_MAX_STENCIL];
+};
+VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
+
+// VkDrawIndexedIndirectCommand, as the GPU writes it.
+struct DrawCommandGpu {
+  uint indexCount;
+  uint instanceCount;
+  uint firstIndex;
+  int vertexOffset;
+  uint firstInstance;
+};
+VANTAGE_CHECK_LAYOUT(DrawCommandGpu, 20);
+
+// Counters reset every frame.
+struct CrowdCountersGpu {
+  uvec4 visible;         // x visible characters (= palette slots used)
+  uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
+  uvec4 drawCount;       // x non-empty draw buckets (the count for vkCmdDrawIndexedIndirectCount)
+};
+VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 48);
+
+struct CrowdFrameGpu {
+  mat4 viewProj;
+  vec4 cameraPosition;  // xyz, w runtime t
+  vec4 cameraLookAt;    // xyz, w tan(fovY / 2)
+  vec4 frustum[6];      // planes, inside: dot(xyz, p) + w >= 0
+  vec4 waveCenter;      // xyz, w viewport height (pixels)
+  vec4 wave;            // x azimuth of the look-at around the wave centre
+  vec4 lodPixels;       // x, y thresholds of levels 0 and 1, z hysteresis fraction
+  uvec4 counts;         // x instances, y draw buckets, z palette stride (max entries), w cull on
+  vec4 lightDirection;  // as FrameUniforms
+  vec4 lightColor;
+  vec4 ambientColor;
+  vec4 skyColor;
+};
+VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 320);
+
+// One bind-pose vertex of an archetype LOD mesh (vertex pulling).
+struct CrowdVertexGpu {
+  vec4 position;  // xyz
+  vec4 normal;    // xyz
+  vec4 weights;
+  uvec4 joints;   // x = j0 | j1 << 16, y = j2 | j3 << 16 (palette indices), z = RGBA8 base colour
+};
+VANTAGE_CHECK_LAYOUT(CrowdVertexGpu, 64);
+
+struct CrowdCullPush {
+  uint bucketCapacity;  // draw-list entries reserved per bucket (= instance count)
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+VANTAGE_CHECK_LAYOUT(CrowdCullPush, 16);
+
 #ifdef __cplusplus
 }  // namespace vantage::gpu
 #endif

@@ -1,0 +1,404 @@
+#include "render/crowd_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "gpu/check.h"
+#include "vantage_shaders.h"
+
+namespace vantage::render {
+
+using gpu::Buffer;
+using gpu::MemoryDomain;
+
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+std::uint32_t packColor(const glm::vec4& c) {
+  auto u8 = [](float v) { return std::uint32_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  return u8(c.r) | u8(c.g) << 8 | u8(c.b) << 16 | u8(c.a) << 24;
+}
+
+std::uint32_t asBits(std::uint32_t v) { return v; }
+
+// Everything the GPU reads about archetypes, flattened into arrays.
+struct StaticData {
+  std::vector<gpu::CrowdArchetypeGpu> archetypes;
+  std::vector<gpu::KeyViewGpu> keyViews;
+  std::vector<gpu::StationGpu> stations;
+  std::vector<glm::uvec4> hull;
+  std::vector<gpu::PathKeyGpu> pathKeys;
+  std::vector<gpu::JointTransformGpu> poses;
+  std::vector<std::uint32_t> parents;
+  std::vector<gpu::PaletteEntryGpu> entries;
+  std::vector<gpu::CrowdVertexGpu> vertices;
+  std::vector<std::uint32_t> indices;
+  struct Lod {
+    std::uint32_t firstIndex = 0, indexCount = 0;
+    std::int32_t vertexOffset = 0;
+  };
+  std::vector<Lod> lods;  // archetype * VANTAGE_MAX_LODS + lod
+};
+
+void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) {
+  const ViewSpace& vs = *a.viewSpace;
+  g.offsets = {std::uint32_t(d.keyViews.size()), std::uint32_t(d.stations.size()),
+               std::uint32_t(d.poses.size()), std::uint32_t(d.hull.size())};
+  for (const KeyView& k : vs.keyViews())
+    d.keyViews.push_back({glm::vec4(k.lookAt, k.time), glm::vec4(k.direction, 0.0f),
+                          glm::uvec4(g.offsets.y + k.firstStation, k.stationCount, 0, 0)});
+  for (const Station& s : vs.stations()) {
+    float poseBits;
+    const std::uint32_t pose = asBits(s.pose);
+    std::memcpy(&poseBits, &pose, sizeof poseBits);
+    d.stations.push_back({glm::vec4(s.distance, poseBits, 0.0f, 0.0f)});
+  }
+  for (const HullTriangle& t : vs.hull()) d.hull.push_back(glm::uvec4(t.a, t.b, t.c, 0));
+  for (const Pose& p : vs.poses())
+    for (const Transform& t : p.locals)
+      d.poses.push_back({glm::vec4(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w),
+                         glm::vec4(t.translation, 0.0f), glm::vec4(t.scale, 0.0f)});
+  const std::uint32_t firstPathKey = std::uint32_t(d.pathKeys.size());
+  const auto& keys = a.wavePath.keys();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const CameraKey& k = keys[i];
+    const CameraPath::Turn turn = i < a.wavePath.turns().size() ? a.wavePath.turns()[i]
+                                                                 : CameraPath::Turn{glm::vec3(0, 1, 0), 0.0f};
+    d.pathKeys.push_back({glm::vec4(k.camera.lookAt, k.time),
+                          glm::vec4(k.camera.direction, k.camera.distance),
+                          glm::vec4(k.camera.time, 0.0f, 0.0f, 0.0f), glm::vec4(turn.axis, turn.angle)});
+  }
+  g.counts.x = std::uint32_t(vs.keyViews().size());
+  g.counts.w = std::uint32_t(vs.hull().size());
+  g.offsets2.z = firstPathKey;
+  g.offsets2.w = std::uint32_t(a.wavePath.keys().size());
+  g.stencil.x = a.stencil.r;
+  g.stencil.y = static_cast<std::uint32_t>(a.stencil.mode);
+  g.params = glm::vec4(vs.timeScale(), a.wavePath.startTime(), a.wavePath.endTime(), 0.0f);
+  g.defaultLookAt = glm::vec4(vs.defaultLookAt(), 0.0f);
+  g.fallbackDirection = glm::vec4(vs.keyViews()[0].direction, 0.0f);
+}
+
+void addCharacter(const Character& c, StaticData& d, gpu::CrowdArchetypeGpu& g) {
+  g.counts.y = std::uint32_t(c.nodes.size());
+  g.counts.z = std::uint32_t(c.palette.size());
+  g.offsets2.x = std::uint32_t(d.parents.size());
+  g.offsets2.y = std::uint32_t(d.entries.size());
+  for (const Node& n : c.nodes) d.parents.push_back(n.parent == kNoIndex ? VANTAGE_NONE : n.parent);
+  for (const PaletteEntry& e : c.palette) d.entries.push_back({e.inverseBind, glm::uvec4(e.node, 0, 0, 0)});
+  const std::int32_t base = std::int32_t(d.vertices.size());
+  for (const Primitive& prim : c.primitives) {
+    const std::uint32_t color = packColor(c.materials[prim.material].baseColorFactor);
+    for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v) {
+      const Vertex& in = c.vertices[v];
+      gpu::CrowdVertexGpu out;
+      out.position = glm::vec4(in.position, 1.0f);
+      out.normal = glm::vec4(in.normal, 0.0f);
+      out.weights = in.weights;
+      out.joints = glm::uvec4(in.joints.x | (std::uint32_t{in.joints.y} << 16),
+                              in.joints.z | (std::uint32_t{in.joints.w} << 16), color, 0u);
+      d.vertices.push_back(out);
+    }
+  }
+  const std::uint32_t lodCount = std::min<std::uint32_t>(c.lodCount, VANTAGE_MAX_LODS);
+  g.stencil.z = lodCount;
+  for (std::uint32_t lod = 0; lod < VANTAGE_MAX_LODS; ++lod) {
+    StaticData::Lod range;
+    range.firstIndex = std::uint32_t(d.indices.size());
+    range.vertexOffset = base;
+    for (const Primitive& prim : c.primitives)
+      if (prim.lod == lod && lod < lodCount)
+        d.indices.insert(d.indices.end(), c.indices.begin() + prim.firstIndex,
+                         c.indices.begin() + prim.firstIndex + prim.indexCount);
+    range.indexCount = std::uint32_t(d.indices.size()) - range.firstIndex;
+    d.lods.push_back(range);
+  }
+}
+
+}  // namespace
+
+CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat colorFormat,
+                             VkFormat depthFormat, std::uint32_t framesInFlight)
+    : ctx_(ctx), crowd_(crowd) {
+  uploadStatic(crowd);
+  createPipelines(colorFormat, depthFormat);
+  createDescriptors(framesInFlight);
+}
+
+CrowdRenderer::~CrowdRenderer() {
+  vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_}) p->destroy();
+}
+
+void CrowdRenderer::uploadStatic(const Crowd& crowd) {
+  StaticData d;
+  for (const Archetype& a : crowd.archetypes) {
+    gpu::CrowdArchetypeGpu g{};
+    addViewSpace(a, d, g);
+    addCharacter(*a.character, d, g);
+    g.bound = glm::vec4(a.bound.center, a.bound.radius);
+    paletteStride_ = std::max(paletteStride_, g.counts.z);
+    d.archetypes.push_back(g);
+  }
+  instanceCount_ = std::uint32_t(crowd.instances.size());
+  bucketCount_ = std::uint32_t(crowd.archetypes.size()) * VANTAGE_MAX_LODS;
+  const std::uint32_t capacity = std::max(instanceCount_, 1u);
+  for (std::uint32_t b = 0; b < bucketCount_; ++b) {
+    const StaticData::Lod& l = d.lods[b];
+    bucketTemplate_.push_back({l.indexCount, 0u, l.firstIndex, l.vertexOffset, b * capacity});
+  }
+  std::vector<gpu::InstanceGpu> instances;
+  for (const Instance& in : crowd.instances)
+    instances.push_back({glm::vec4(in.position, in.yaw),
+                         glm::vec4(in.scale, in.phase, in.waveWidth, waveAzimuth(crowd, in.position)),
+                         glm::uvec4(in.archetype, static_cast<std::uint32_t>(in.mapping), 0, 0),
+                         glm::vec4(in.tint, 1.0f)});
+  archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage);
+  keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
+  stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);
+  hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
+  pathKeys_ = gpu::uploadBuffer<gpu::PathKeyGpu>(ctx_, d.pathKeys, kStorage);
+  poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
+  parents_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.parents, kStorage);
+  entries_ = gpu::uploadBuffer<gpu::PaletteEntryGpu>(ctx_, d.entries, kStorage);
+  vertices_ = gpu::uploadBuffer<gpu::CrowdVertexGpu>(ctx_, d.vertices, kStorage);
+  indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage);
+
+  const std::vector<gpu::InstanceStateGpu> states(capacity, gpu::InstanceStateGpu{});
+  states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  stencils_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::StencilGpu),
+                     kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+  palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
+                     kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+  const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
+  buckets_ = Buffer(ctx_, recordBytes, kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                    MemoryDomain::kDevice);
+  draws_ = Buffer(ctx_, recordBytes,
+                  kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                  MemoryDomain::kDevice);
+  drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage,
+                     MemoryDomain::kDevice);
+  counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
+                     kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                         VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                     MemoryDomain::kDevice);
+}
+
+void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
+  const VkDevice dev = ctx_.device();
+  constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  constexpr VkDescriptorType kUbo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
+  auto compute = [&](gpu::PipelineSet& p, std::initializer_list<gpu::Binding> bindings,
+                     std::uint32_t push, std::span<const std::uint32_t> spirv) {
+    p.device = dev;
+    p.setLayout = gpu::createSetLayout(dev, bindings);
+    p.layout = gpu::createPipelineLayout(dev, p.setLayout, push, kCs);
+    p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv);
+  };
+  compute(cull_,
+          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}},
+          sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
+  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}}, 0,
+          shaders::crowd_finalize_comp);
+  compute(blend_,
+          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
+           {10, kSsbo, kCs}},
+          0, shaders::crowd_blend_comp);
+  constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
+  constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
+  draw_.device = dev;
+  draw_.setLayout = gpu::createSetLayout(
+      dev, {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs}});
+  draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, 0, 0);
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertex = shaders::crowd_vert;
+  desc.fragment = shaders::crowd_frag;
+  desc.layout = draw_.layout;
+  desc.colorFormat = colorFormat;
+  desc.depthFormat = depthFormat;
+  draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+}
+
+namespace {
+
+struct SetWriter {
+  VkDescriptorSet set;
+  std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkDescriptorType> types;
+  SetWriter& ubo(const Buffer& b) { return add(b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER); }
+  SetWriter& ssbo(const Buffer& b) { return add(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER); }
+  SetWriter& add(const Buffer& b, VkDescriptorType t) {
+    infos.push_back({b.handle(), 0, VK_WHOLE_SIZE});
+    types.push_back(t);
+    return *this;
+  }
+  void write(VkDevice dev) {
+    std::vector<VkWriteDescriptorSet> writes(infos.size());
+    for (std::uint32_t i = 0; i < infos.size(); ++i) {
+      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      writes[i].dstSet = set;
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = types[i];
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkUpdateDescriptorSets(dev, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+  }
+};
+
+}  // namespace
+
+void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
+  const VkDevice dev = ctx_.device();
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 30 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * framesInFlight}};
+  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pci.maxSets = 4 * framesInFlight;
+  pci.poolSizeCount = 2;
+  pci.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
+  for (std::uint32_t i = 0; i < framesInFlight; ++i) {
+    frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                         MemoryDomain::kUpload);
+    const VkDescriptorSetLayout layouts[] = {cull_.setLayout, finalize_.setLayout,
+                                             blend_.setLayout, draw_.setLayout};
+    VkDescriptorSet sets[4];
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_;
+    ai.descriptorSetCount = 4;
+    ai.pSetLayouts = layouts;
+    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets));
+    sets_.push_back({sets[0], sets[1], sets[2], sets[3]});
+    const Buffer& frame = frames_.back();
+    SetWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
+        .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
+        .ssbo(drawList_).ssbo(counters_).write(dev);
+    SetWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).write(dev);
+    SetWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
+        .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
+        .ssbo(palettes_).write(dev);
+    SetWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
+        .write(dev);
+  }
+}
+
+void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
+                           const CrowdFrameSettings& settings) {
+  const float aspect = float(viewport.width) / float(std::max(viewport.height, 1u));
+  gpu::CrowdFrameGpu f{};
+  f.viewProj = camera.projection(aspect) * camera.view();
+  f.cameraPosition = glm::vec4(camera.position, camera.time);
+  f.cameraLookAt = glm::vec4(camera.lookAt, std::tan(glm::radians(camera.fovYDegrees) * 0.5f));
+  const Frustum frustum = frustumFromViewProj(f.viewProj);
+  for (int i = 0; i < 6; ++i) f.frustum[i] = frustum.planes[std::size_t(i)];
+  f.waveCenter = glm::vec4(crowd_.waveCenter, float(viewport.height));
+  f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
+  f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, 0.0f);
+  f.counts = glm::uvec4(instanceCount_, bucketCount_, paletteStride_, settings.cull ? 1u : 0u);
+  const Lighting& l = settings.lighting;
+  f.lightDirection = glm::vec4(glm::normalize(l.direction), 0.0f);
+  f.lightColor = glm::vec4(l.color, l.intensity);
+  f.ambientColor = glm::vec4(l.ambient, 0.0f);
+  f.skyColor = glm::vec4(l.sky, 0.0f);
+  std::memcpy(frames_[slot].mapped(), &f, sizeof f);
+}
+
+void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
+  const Sets& s = sets_[slot];
+  // The previous frame's passes and draw are done with the records, counters, stencils and
+  // palettes before this frame resets and rewrites them (WAR across submissions).
+  gpu::memoryBarrier(cb,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                         VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                         VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
+                     VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  vkCmdUpdateBuffer(cb, buckets_.handle(), 0, bucketTemplate_.size() * sizeof(gpu::DrawCommandGpu),
+                    bucketTemplate_.data());
+  const gpu::CrowdCountersGpu zero{};
+  vkCmdUpdateBuffer(cb, counters_.handle(), 0, sizeof zero, &zero);
+  // The resets land before culling counts into them.
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
+  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), 0, 0, 0};
+  vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+  vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
+  // Culling's counts and records are complete before finalize compacts them.
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.layout, 0, 1, &s.finalize, 0,
+                          nullptr);
+  vkCmdDispatch(cb, 1, 1, 1);
+  // The blend dispatch size is read as an indirect argument; stencils by the blend shader.
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.layout, 0, 1, &s.blend, 0, nullptr);
+  vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchBlend));
+  // Palettes, draw lists and the compacted records feed the draw; everything may be copied out.
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
+                         VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT |
+                         VK_ACCESS_2_TRANSFER_READ_BIT);
+}
+
+void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &sets_[slot].draw,
+                          0, nullptr);
+  vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  // One record per non-empty (archetype, LOD): lavapipe replays records on the CPU, so few and
+  // large ones.
+  vkCmdDrawIndexedIndirectCount(cb, draws_.handle(), 0, counters_.handle(),
+                                offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
+                                sizeof(gpu::DrawCommandGpu));
+}
+
+CrowdRenderer::Readback CrowdRenderer::readBack() {
+  Readback r;
+  auto copy = [&](const Buffer& src, VkDeviceSize bytes, void* dst) {
+    Buffer staging(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kReadback);
+    ctx_.submitAndWait([&](VkCommandBuffer cb) {
+      const VkBufferCopy region{0, 0, bytes};
+      vkCmdCopyBuffer(cb, src.handle(), staging.handle(), 1, &region);
+      gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    staging.invalidate();
+    std::memcpy(dst, staging.mapped(), bytes);
+  };
+  copy(counters_, sizeof r.counters, &r.counters);
+  const std::uint32_t visible = std::min(r.counters.visible.x, instanceCount_);
+  r.states.resize(instanceCount_);
+  if (instanceCount_) copy(states_, r.states.size() * sizeof(gpu::InstanceStateGpu), r.states.data());
+  r.stencils.resize(visible);
+  r.palettes.resize(std::size_t{visible} * paletteStride_);
+  if (visible) {
+    copy(stencils_, r.stencils.size() * sizeof(gpu::StencilGpu), r.stencils.data());
+    copy(palettes_, r.palettes.size() * sizeof(glm::mat4), r.palettes.data());
+  }
+  r.draws.resize(std::min(r.counters.drawCount.x, bucketCount_));
+  if (!r.draws.empty()) copy(draws_, r.draws.size() * sizeof(gpu::DrawCommandGpu), r.draws.data());
+  return r;
+}
+
+}  // namespace vantage::render

@@ -1,0 +1,65 @@
+#version 460
+// Per instance: conservative frustum cull of the archetype's bound, LOD choice with hysteresis,
+// path mapping (global camera -> local camera, kept while culled), the view-space stencil, and
+// compaction into per-(archetype, LOD) draw lists. Mirrors crowd/reference.cpp and
+// viewspace/stencil.cpp; tests compare the two.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
+
+layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
+layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
+layout(std430, set = 0, binding = 5) readonly buffer PathKeys { PathKeyGpu pathKeys[]; };
+layout(std430, set = 0, binding = 6) readonly buffer Instances { InstanceGpu instances[]; };
+layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
+layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu stencils[]; };
+layout(std430, set = 0, binding = 9) buffer Buckets { DrawCommandGpu buckets[]; };
+layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
+layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
+
+layout(push_constant) uniform Push { CrowdCullPush push; };
+
+#include "vantage/crowd_map.glsl"
+#include "vantage/stencil.glsl"
+
+void main() {
+  const uint index = gl_GlobalInvocationID.x;
+  if (index >= frame.counts.x) return;
+  const InstanceGpu inst = instances[index];
+  const CrowdArchetypeGpu arch = archetypes[inst.info.x];
+  const mat4 placement = placementMatrix(inst);
+
+  // Cull: the bound sphere against the six planes (conservative).
+  const vec3 center = (placement * vec4(arch.bound.xyz, 1.0)).xyz;
+  const float radius = arch.bound.w * inst.shape.x;
+  bool visible = true;
+  if (frame.counts.w != 0u)
+    for (int p = 0; p < 6; ++p)
+      if (dot(frame.frustum[p].xyz, center) + frame.frustum[p].w < -radius) visible = false;
+  InstanceStateGpu state = states[index];
+  if (!visible) {  // keeps its local camera and LOD
+    states[index].info.y = VANTAGE_NONE;
+    return;
+  }
+
+  const uint lod = chooseLod(projectedRadius(center, radius), state.info.z != 0u ? state.info.x : 0u,
+                             arch.stencil.z);
+  LocalCamera cam = mapCamera(inst, arch, placement);
+  const uint slot = atomicAdd(counters.visible.x, 1u);
+  states[index].lookAtTime = vec4(cam.lookAt, cam.time);
+  states[index].directionDistance = vec4(cam.direction, cam.distance);
+  states[index].info = uvec4(lod, slot, 1u, 0u);
+
+  StencilGpu s;
+  computeStencil(arch, cam, s);
+  s.header.y = index;
+  stencils[slot] = s;
+
+  const uint bucket = inst.info.x * VANTAGE_MAX_LODS + lod;
+  const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);
+  drawList[bucket * push.bucketCapacity + k] = uvec2(index, slot);
+}

@@ -1,0 +1,22 @@
+#version 460
+// One small group after culling: compacts the non-empty draw buckets to the front of the
+// indirect buffer (so vkCmdDrawIndexedIndirectCount replays only records that draw something)
+// and writes the blend pass's indirect dispatch size.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(local_size_x = 1) in;
+
+layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Buckets { DrawCommandGpu buckets[]; };
+layout(std430, set = 0, binding = 2) writeonly buffer Draws { DrawCommandGpu draws[]; };
+layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters; };
+
+void main() {
+  uint n = 0u;
+  for (uint b = 0u; b < frame.counts.y; ++b)
+    if (buckets[b].instanceCount > 0u) draws[n++] = buckets[b];
+  counters.drawCount = uvec4(n, 0u, 0u, 0u);
+  const uint groups = (counters.visible.x + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
+  counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
+}

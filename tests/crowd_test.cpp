@@ -1,0 +1,294 @@
+// The GPU crowd pipeline held to the CPU reference: stencils and skin palettes of 10,000 random
+// characters under several global cameras, culling in all four screen quadrants and at the near
+// and far planes, empty LOD buckets, conservative bounds, and a rendered frame; validation on
+// (synchronization validation in one suite).
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "crowd/reference.h"
+#include "gpu/commands.h"
+#include "gpu_fixture.h"
+#include "io/viewspace_json.h"
+#include "render/crowd_renderer.h"
+#include "render/target.h"
+#include "viewspace/evaluator.h"
+
+namespace vantage {
+namespace {
+
+const std::string kViewSpaces = std::string(VANTAGE_DEMOS_DIR) + "/viewspaces";
+
+Archetype archetypeFrom(const std::string& file) {
+  auto loaded = loadViewSpace(kViewSpaces + "/" + file);
+  EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
+  auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
+  auto a = makeArchetype(loaded->character, vs, loaded->stencil);
+  EXPECT_TRUE(a.ok()) << (a.ok() ? "" : a.error().message);
+  return std::move(a).value();
+}
+
+Crowd sampleArchetypes() {
+  Crowd crowd;
+  for (const char* f : {"sphere_1a.json", "same_place_1c.json", "two_lookats_2.json", "high_jump_1b.json"})
+    crowd.archetypes.push_back(archetypeFrom(f));
+  return crowd;
+}
+
+Crowd randomCrowd(std::uint32_t count, std::uint32_t seed) {
+  Crowd crowd = sampleArchetypes();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pos(-60.0f, 60.0f), unit(0.0f, 1.0f);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    Instance in;
+    in.archetype = i % crowd.archetypes.size();
+    in.position = {pos(rng), 0.0f, pos(rng)};
+    in.yaw = 6.283f * unit(rng);
+    in.scale = 0.8f + 0.4f * unit(rng);
+    in.mapping = (i / 4) % 2 ? MappingKind::kWave : MappingKind::kRigid;
+    in.phase = 2.0f * unit(rng) - 1.0f;
+    in.waveWidth = 0.5f + 1.5f * unit(rng);
+    crowd.instances.push_back(in);
+  }
+  return crowd;
+}
+
+class GpuCrowd : public test::GpuTest {
+ protected:
+  // Runs one frame (compute + draw into an offscreen target) and reads the results back.
+  render::CrowdRenderer::Readback frame(render::CrowdRenderer& r, const GlobalCamera& cam,
+                                        const render::CrowdFrameSettings& settings,
+                                        std::vector<std::uint8_t>* pixels = nullptr) {
+    const VkExtent2D extent{160, 120};
+    render::OffscreenTarget target(*ctx_, extent);
+    r.update(0, cam, extent, settings);
+    ctx_->submitAndWait([&](VkCommandBuffer cb) {
+      r.recordCompute(cb, 0);
+      target.begin(cb, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+      r.recordDraw(cb, 0);
+      target.endAndCopy(cb);
+    });
+    if (pixels) *pixels = target.pixels();
+    return r.readBack();
+  }
+};
+
+float relativeError(const glm::mat4& gpu, const glm::mat4& cpu) {
+  float worst = 0.0f;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      worst = std::max(worst, std::abs(gpu[c][r] - cpu[c][r]) / std::max(1.0f, std::abs(cpu[c][r])));
+  return worst;
+}
+
+TEST_F(GpuCrowd, MappingStencilsAndPalettesMatchCpuReferenceForTenThousandCharacters) {
+  const Crowd crowd = randomCrowd(10000, 17);
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  render::CrowdFrameSettings settings;
+  settings.cull = false;  // every character is evaluated
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> pos(-80.0f, 80.0f), h(0.5f, 30.0f), t(0.0f, 3.0f);
+  for (int f = 0; f < 3; ++f) {
+    GlobalCamera cam;
+    cam.position = {pos(rng), h(rng), pos(rng)};
+    cam.lookAt = {pos(rng) * 0.3f, 1.0f, pos(rng) * 0.3f};
+    cam.time = t(rng);
+    const auto rb = frame(renderer, cam, settings);
+    ASSERT_EQ(rb.counters.visible.x, crowd.instances.size());
+    std::vector<bool> seen(crowd.instances.size(), false);
+    float worstWeight = 0.0f, worstPalette = 0.0f, worstCamera = 0.0f;
+    int stationMismatches = 0;
+    for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+      const gpu::StencilGpu& g = rb.stencils[slot];
+      const std::uint32_t index = g.header.y;
+      ASSERT_LT(index, crowd.instances.size());
+      ASSERT_FALSE(seen[index]);
+      seen[index] = true;
+      const Instance& in = crowd.instances[index];
+      const Archetype& a = crowd.archetypes[in.archetype];
+      // Mapping is held to the CPU separately (below); the stencil and palette are compared for
+      // the local camera the GPU used, because near-equidistant keys make weights sensitive to
+      // the last bit of the camera.
+      const ViewCamera cpuLocal = mapCamera(crowd, in, cam);
+      const gpu::InstanceStateGpu& st = rb.states[index];
+      const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance),
+                             st.directionDistance.w, st.lookAtTime.w};
+      worstCamera = std::max({worstCamera, glm::length(local.lookAt - cpuLocal.lookAt),
+                              glm::length(local.direction - cpuLocal.direction),
+                              std::abs(local.distance - cpuLocal.distance) / std::max(1.0f, cpuLocal.distance),
+                              std::abs(local.time - cpuLocal.time)});
+      Evaluation eval;
+      prepareEvaluation(*a.character, eval);
+      evaluate(*a.character, *a.viewSpace, local, a.stencil, eval);
+      std::map<std::uint32_t, const StencilEntry*> cpu;
+      for (std::uint32_t e = 0; e < eval.stencil.count; ++e) cpu[eval.stencil.entries[e].view] = &eval.stencil.entries[e];
+      std::map<std::uint32_t, float> gpuWeights;
+      for (std::uint32_t e = 0; e < g.header.x; ++e) {
+        float w, beta;
+        std::memcpy(&w, &g.entries[e].z, 4);
+        std::memcpy(&beta, &g.entries[e].w, 4);
+        gpuWeights[g.entries[e].x] = w;
+        const auto it = cpu.find(g.entries[e].x);
+        const float cw = it == cpu.end() ? 0.0f : it->second->weight;
+        worstWeight = std::max(worstWeight, std::abs(w - cw));
+        if (it != cpu.end() && cw > 1e-3f &&
+            (it->second->station != g.entries[e].y || std::abs(it->second->beta - beta) > 1e-4f))
+          ++stationMismatches;
+      }
+      for (const auto& [view, e] : cpu)
+        if (!gpuWeights.count(view)) worstWeight = std::max(worstWeight, e->weight);
+      for (std::size_t e = 0; e < eval.palette.size(); ++e)
+        worstPalette = std::max(worstPalette, relativeError(rb.palettes[slot * renderer.paletteStride() + e], eval.palette[e]));
+    }
+    EXPECT_LE(worstCamera, 1e-5f) << "frame " << f;  // path mapping f_r
+    EXPECT_LE(worstWeight, 1e-4f) << "frame " << f;
+    EXPECT_LE(worstPalette, 1e-4f) << "frame " << f;
+    EXPECT_EQ(stationMismatches, 0) << "frame " << f;
+  }
+}
+
+// One character per case, seen by a camera at the origin looking down -Z (60 degree fov).
+struct CullCase {
+  const char* name;
+  glm::vec3 position;
+  bool visible;
+};
+
+class GpuCulling : public GpuCrowd, public ::testing::WithParamInterface<CullCase> {};
+
+TEST_P(GpuCulling, ConservativeAgainstTheFrustum) {
+  Crowd crowd = sampleArchetypes();
+  crowd.archetypes.resize(1);
+  Instance in;
+  in.position = GetParam().position;
+  crowd.instances = {in};
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  GlobalCamera cam;
+  cam.position = {0.0f, 0.0f, 0.0f};
+  cam.lookAt = {0.0f, 0.0f, -1.0f};
+  cam.fovYDegrees = 60.0f;
+  cam.nearPlane = 0.5f;
+  cam.farPlane = 100.0f;
+  const auto rb = frame(renderer, cam, {});
+  // The CPU reference agrees, and so does the expectation of the case.
+  const BoundingSphere s = worldBound(crowd.archetypes[0], in);
+  const bool cpu = sphereIntersectsFrustum(frustumFromViewProj(cam.projection(160.0f / 120.0f) * cam.view()), s.center, s.radius);
+  EXPECT_EQ(cpu, GetParam().visible);
+  EXPECT_EQ(rb.counters.visible.x, GetParam().visible ? 1u : 0u);
+  EXPECT_EQ(rb.states[0].info.y != VANTAGE_NONE, GetParam().visible);
+  EXPECT_EQ(rb.counters.drawCount.x, GetParam().visible ? 1u : 0u);  // empty buckets are dropped
+}
+
+// Bound radius of the humanoid archetype is ~2.5: "outside" cases clear the planes by more.
+INSTANTIATE_TEST_SUITE_P(
+    Cases, GpuCulling,
+    ::testing::Values(CullCase{"TopLeft", {-8.0f, 6.0f, -20.0f}, true},
+                      CullCase{"TopRight", {8.0f, 6.0f, -20.0f}, true},
+                      CullCase{"BottomLeft", {-8.0f, -6.0f, -20.0f}, true},
+                      CullCase{"BottomRight", {8.0f, -6.0f, -20.0f}, true},
+                      CullCase{"OutsideLeft", {-30.0f, 0.0f, -20.0f}, false},
+                      CullCase{"OutsideRight", {30.0f, 0.0f, -20.0f}, false},
+                      CullCase{"OutsideTop", {0.0f, 25.0f, -20.0f}, false},
+                      CullCase{"OutsideBottom", {0.0f, -25.0f, -20.0f}, false},
+                      CullCase{"JustInsideFar", {0.0f, 0.0f, -99.0f}, true},
+                      CullCase{"BeyondFar", {0.0f, 0.0f, -110.0f}, false},
+                      CullCase{"StraddlingNear", {0.0f, -1.0f, 0.5f}, true},
+                      CullCase{"BehindCamera", {0.0f, 0.0f, 10.0f}, false}),
+    [](const auto& param) { return std::string(param.param.name); });
+
+TEST_F(GpuCrowd, CulledCharactersKeepTheirLocalCamera) {
+  Crowd crowd = sampleArchetypes();
+  crowd.archetypes.resize(1);
+  Instance a, b;
+  a.position = {0.0f, 0.0f, -20.0f};  // visible in both frames
+  b.position = {40.0f, 0.0f, -20.0f}; // visible only in the first
+  crowd.instances = {a, b};
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  GlobalCamera cam;
+  cam.position = {20.0f, 0.0f, 20.0f};
+  cam.lookAt = {20.0f, 0.0f, -20.0f};
+  cam.fovYDegrees = 90.0f;
+  const auto first = frame(renderer, cam, {});
+  ASSERT_EQ(first.counters.visible.x, 2u);
+  cam.position = {-30.0f, 0.0f, 20.0f};
+  cam.lookAt = {-30.0f, 0.0f, -20.0f};
+  const auto second = frame(renderer, cam, {});
+  EXPECT_EQ(second.counters.visible.x, 1u);
+  EXPECT_EQ(second.states[1].info.y, VANTAGE_NONE);
+  EXPECT_EQ(second.states[1].directionDistance, first.states[1].directionDistance);  // kept
+  EXPECT_NE(second.states[0].directionDistance, first.states[0].directionDistance);  // followed
+}
+
+TEST_F(GpuCrowd, BoundEnclosesEveryKeyPoseAndRandomBlends) {
+  const Crowd crowd = sampleArchetypes();
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n;
+  for (const Archetype& a : crowd.archetypes) {
+    Evaluation eval;
+    prepareEvaluation(*a.character, eval);
+    for (int i = 0; i < 300; ++i) {
+      const glm::vec3 dir = glm::normalize(glm::vec3(n(rng), n(rng), n(rng)));
+      const ViewCamera cam{a.viewSpace->defaultLookAt(), dir, 1.0f + 6.0f * std::abs(n(rng)), 2.0f * std::abs(n(rng))};
+      evaluate(*a.character, *a.viewSpace, cam, a.stencil, eval);
+      std::vector<SkinnedVertex> verts(a.character->vertices.size());
+      skinVertices(*a.character, eval.pose, eval.palette, verts);
+      for (const SkinnedVertex& v : verts) ASSERT_LE(glm::length(v.position - a.bound.center), a.bound.radius);
+    }
+  }
+}
+
+TEST_F(GpuCrowd, RendersVisibleCharactersAndNothingWhenAllCulled) {
+  const Crowd crowd = randomCrowd(200, 9);
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  GlobalCamera cam;
+  cam.position = {0.0f, 25.0f, 90.0f};
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  std::vector<std::uint8_t> px;
+  const auto rb = frame(renderer, cam, {}, &px);
+  EXPECT_GT(rb.counters.visible.x, 20u);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
+  EXPECT_GT(covered, 200u);
+  cam.position = {0.0f, 25.0f, 300.0f};
+  cam.lookAt = {0.0f, 25.0f, 400.0f};  // looking away
+  const auto none = frame(renderer, cam, {}, &px);
+  EXPECT_EQ(none.counters.visible.x, 0u);
+  EXPECT_EQ(none.counters.drawCount.x, 0u);
+  covered = 0;
+  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
+  EXPECT_EQ(covered, 0u);
+}
+
+class GpuCrowdSync : public GpuCrowd {
+ protected:
+  bool syncValidation() const override { return true; }
+};
+
+TEST_F(GpuCrowdSync, FramesInFlightHaveNoHazards) {
+  const Crowd crowd = randomCrowd(500, 4);
+  gpu::FrameRing frames(*ctx_);
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, frames.size());
+  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  for (std::uint32_t i = 0; i < frames.size(); ++i)
+    targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, VkExtent2D{96, 64}));
+  GlobalCamera cam;
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  for (int f = 0; f < 6; ++f) {
+    cam.position = {60.0f * std::sin(0.3f * f), 20.0f, 60.0f * std::cos(0.3f * f)};
+    cam.time = 0.2f * f;
+    gpu::FrameSlot& slot = frames.begin();
+    renderer.update(slot.index, cam, {96, 64}, {});
+    renderer.recordCompute(slot.cmd, slot.index);
+    targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
+    renderer.recordDraw(slot.cmd, slot.index);
+    targets[slot.index]->endAndCopy(slot.cmd);
+    frames.submit(slot, false);
+  }
+  frames.waitAll();
+}
+
+}  // namespace
+}  // namespace vantage
