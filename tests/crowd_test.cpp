@@ -285,7 +285,7 @@ TEST_F(GpuCrowdSync, FramesInFlightHaveNoHazards) {
     targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
     renderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
-    frames.submit(slot, false);
+    frames.submit(slot);
   }
   frames.waitAll();
 }

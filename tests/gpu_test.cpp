@@ -175,7 +175,7 @@ TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
     targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
     targets[slot.index]->endAndCopy(slot.cmd);
-    frames.submit(slot, false);
+    frames.submit(slot);
   }
   frames.waitAll();
 }

@@ -401,6 +401,33 @@ TEST(TwoBoneIk, HandReachesReachableTarget) {
   EXPECT_NEAR(glm::length(reached), reach, 1e-3f * reach);
 }
 
+TEST(TwoBoneIk, MiddleJointBendsTowardThePole) {
+  auto c = importGltf(kViewSpaces + "/humanoid.glb");
+  ASSERT_TRUE(c.ok());
+  const std::uint32_t hand = c->findNode("hand_l");
+  const std::uint32_t elbow = c->nodes[hand].parent, shoulder = c->nodes[elbow].parent;
+  Pose rest = restPose(*c);
+  std::vector<glm::mat4> model(c->nodes.size());
+  computeModelMatrices(*c, rest, model);
+  const glm::vec3 root(model[shoulder][3]);
+  const float reach = glm::length(glm::vec3(model[hand][3]) - root);
+  std::mt19937 rng(8);
+  for (int i = 0; i < 200; ++i) {
+    const glm::vec3 target = root + 0.7f * reach * randomUnit(rng);
+    const glm::vec3 pole = root + 2.0f * reach * randomUnit(rng);
+    Pose p = rest;
+    ASSERT_TRUE(solveTwoBoneIk(*c, {hand, target, pole}, p).ok());
+    computeModelMatrices(*c, p, model);
+    const glm::vec3 e(model[hand][3]), m(model[elbow][3]);
+    EXPECT_LE(glm::length(e - target), 1e-3f * reach);
+    const glm::vec3 n = glm::normalize(e - root);
+    const glm::vec3 bend = (m - root) - glm::dot(m - root, n) * n;
+    const glm::vec3 want = (pole - root) - glm::dot(pole - root, n) * n;
+    if (glm::length(want) < 0.1f * reach) continue;  // pole almost on the limb's line
+    EXPECT_GT(glm::dot(glm::normalize(bend), glm::normalize(want)), 0.99f) << i;
+  }
+}
+
 // Bad input through the JSON loader: each error names the JSON path and the problem.
 struct BadCase {
   const char* name;

@@ -54,9 +54,14 @@ Status solveTwoBoneIk(const Character& c, const TwoBoneIkTarget& goal, Pose& pos
             e = positionOf(model[ch.end]);
   const glm::vec3 limb = e - a;
   glm::vec3 bendNormal = glm::cross(limb, b - a);
-  if (goal.pole || glm::length(bendNormal) < 1e-4f * glm::dot(limb, limb)) {
-    const bool leg = e.y < a.y - 0.5f * glm::length(limb);  // points down: a leg
-    const glm::vec3 poleDir = goal.pole ? *goal.pole - a : glm::vec3(0.0f, 0.0f, leg ? 1.0f : -1.0f);
+  const bool straight = glm::length(bendNormal) < 1e-4f * glm::dot(limb, limb);
+  const bool leg = e.y < a.y - 0.5f * glm::length(limb);  // points down: a leg
+  // Where the middle joint should point: the pole, else (straight limbs) elbows back, knees
+  // forward; a bent limb without a pole keeps its bend.
+  std::optional<glm::vec3> pole = goal.pole;
+  if (!pole && straight) pole = a + glm::vec3(0.0f, 0.0f, leg ? 1.0f : -1.0f);
+  if (pole) {
+    const glm::vec3 poleDir = *pole - a;
     const glm::vec3 axis = glm::cross(poleDir, limb);
     if (glm::length(axis) > 1e-8f) {
       // Rotating the lower bone about pole x limb swings the end away from the pole, so the
@@ -73,7 +78,8 @@ Status solveTwoBoneIk(const Character& c, const TwoBoneIkTarget& goal, Pose& pos
   const float lab = glm::length(b - a), lbe = glm::length(e - b);
   if (lab < 1e-6f || lbe < 1e-6f) return Error{"ik: zero-length bone above '" + c.nodes[ch.end].name + "'"};
   const float eps = 1e-4f * (lab + lbe);
-  const float lat = std::clamp(glm::length(goal.target - a), std::abs(lab - lbe) + eps, lab + lbe - eps);
+  const float lo = std::abs(lab - lbe) + eps, hi = std::max(lo, lab + lbe - eps);
+  const float lat = std::clamp(glm::length(goal.target - a), lo, hi);
   const float aeAb0 = angleBetween(e - a, b - a);
   const float baBe0 = angleBetween(a - b, e - b);
   const float aeAb1 = std::acos(std::clamp((lbe * lbe - lab * lab - lat * lat) / (-2 * lab * lat), -1.0f, 1.0f));
@@ -93,6 +99,24 @@ Status solveTwoBoneIk(const Character& c, const TwoBoneIkTarget& goal, Pose& pos
   if (glm::length(axis1) > 1e-12f) {
     const float swing = angleBetween(e - a, goal.target - a);
     rotateWorld(model, c, ch.root, glm::angleAxis(swing, glm::normalize(axis1)), pose);
+    computeModelMatrices(c, pose, model);
+  }
+  // Step 3: the swing turned the bend plane; twist the limb about root -> end so the middle
+  // joint points toward the pole.
+  if (pole) {
+    a = positionOf(model[ch.root]);
+    b = positionOf(model[ch.mid]);
+    e = positionOf(model[ch.end]);
+    const glm::vec3 axis = e - a;
+    if (glm::length(axis) > 1e-8f) {
+      const glm::vec3 n = glm::normalize(axis);
+      const glm::vec3 bend = (b - a) - glm::dot(b - a, n) * n;
+      const glm::vec3 want = (*pole - a) - glm::dot(*pole - a, n) * n;
+      if (glm::length(bend) > 1e-8f && glm::length(want) > 1e-8f) {
+        const float twist = std::atan2(glm::dot(glm::cross(bend, want), n), glm::dot(bend, want));
+        rotateWorld(model, c, ch.root, glm::angleAxis(twist, n), pose);
+      }
+    }
   }
   return Ok{};
 }

@@ -6,15 +6,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "anim/pose.h"
+#include "core/math.h"
 
 namespace vantage {
 
-glm::mat4 GlobalCamera::view() const { return glm::lookAtRH(position, lookAt, up); }
+glm::mat4 GlobalCamera::view() const { return lookAtSafe(position, lookAt, up); }
 
 glm::mat4 GlobalCamera::projection(float aspect) const {
-  glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
-  p[1][1] = -p[1][1];
-  return p;
+  return perspectiveVulkan(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
 }
 
 glm::mat4 placementMatrix(const Instance& in) {

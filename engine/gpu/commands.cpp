@@ -23,14 +23,14 @@ FrameRing::FrameRing(Context& ctx, std::uint32_t framesInFlight) : ctx_(ctx) {
     VK_CHECK(vkCreateFence(ctx.device(), &fci, nullptr, &s.done));
     VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VK_CHECK(vkCreateSemaphore(ctx.device(), &sci, nullptr, &s.imageAcquired));
-    VK_CHECK(vkCreateSemaphore(ctx.device(), &sci, nullptr, &s.renderFinished));
   }
 }
 
 FrameRing::~FrameRing() {
-  waitAll();
+  // Fences cover the submissions but not a present still waiting on their semaphores: idle the
+  // queue (teardown only).
+  VK_CHECK(vkQueueWaitIdle(ctx_.queue()));
   for (FrameSlot& s : slots_) {
-    vkDestroySemaphore(ctx_.device(), s.renderFinished, nullptr);
     vkDestroySemaphore(ctx_.device(), s.imageAcquired, nullptr);
     vkDestroyFence(ctx_.device(), s.done, nullptr);
     vkDestroyCommandPool(ctx_.device(), s.pool, nullptr);
@@ -50,7 +50,8 @@ FrameSlot& FrameRing::begin() {
   return s;
 }
 
-void FrameRing::submit(FrameSlot& s, bool present) {
+void FrameRing::submit(FrameSlot& s, VkSemaphore renderFinished) {
+  const bool present = renderFinished != VK_NULL_HANDLE;
   VK_CHECK(vkEndCommandBuffer(s.cmd));
   VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
   cbi.commandBuffer = s.cmd;
@@ -59,7 +60,7 @@ void FrameRing::submit(FrameSlot& s, bool present) {
   wait.semaphore = s.imageAcquired;
   wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
-  signal.semaphore = s.renderFinished;
+  signal.semaphore = renderFinished;
   signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
   VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   si.waitSemaphoreInfoCount = present ? 1 : 0;

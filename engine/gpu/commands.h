@@ -19,7 +19,6 @@ struct FrameSlot {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
   VkFence done = VK_NULL_HANDLE;             // signalled when this slot's last submission retires
   VkSemaphore imageAcquired = VK_NULL_HANDLE;  // swapchain acquire -> render
-  VkSemaphore renderFinished = VK_NULL_HANDLE; // render -> present
   std::uint32_t index = 0;
 };
 
@@ -35,9 +34,10 @@ class FrameRing {
   // Waits for the next slot's previous submission, resets its pool and begins its command buffer.
   // A slot may be abandoned (not submitted) after begin(); it is simply reused later.
   FrameSlot& begin();
-  // Ends and submits the slot's command buffer, signalling its fence. With `present` true it waits
-  // on imageAcquired (at colour output) and signals renderFinished.
-  void submit(FrameSlot& slot, bool present);
+  // Ends and submits the slot's command buffer, signalling its fence. Given `renderFinished` (the
+  // swapchain image's semaphore, see Swapchain::renderFinished) it also waits on imageAcquired
+  // at colour output and signals that semaphore for the present.
+  void submit(FrameSlot& slot, VkSemaphore renderFinished = VK_NULL_HANDLE);
   // Waits until every slot's work has retired (for teardown and readback, not per frame).
   void waitAll();
 

@@ -130,12 +130,15 @@ Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, std::string s
     });
   }
   const bool numeric = std::all_of(selector.begin(), selector.end(), ::isdigit);
-  if (numeric) {
+  if (numeric) {  // an index as `vantage devices` lists them (all devices)
     const unsigned long index = std::strtoul(selector.c_str(), nullptr, 10);
-    if (index >= usable.size())
-      return Error{"--device " + selector + ": only " + std::to_string(usable.size()) +
-                   " Vulkan 1.3 device(s) present"};
-    return usable[index];
+    if (index >= devices.size())
+      return Error{"--device " + selector + ": only " + std::to_string(devices.size()) +
+                   " Vulkan device(s) present (see vantage devices)"};
+    if (describe(devices[index]).apiVersion < VK_API_VERSION_1_3)
+      return Error{"--device " + selector + ": " + describe(devices[index]).name +
+                   " does not support Vulkan 1.3"};
+    return devices[index];
   }
   for (VkPhysicalDevice d : usable)
     if (lower(describe(d).name).find(lower(selector)) != std::string::npos) return d;

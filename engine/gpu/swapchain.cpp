@@ -31,11 +31,25 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(Context& ctx, GLFWwindow* w
       chosen = f;
   sc->format_ = chosen.format;
   sc->colorSpace_ = chosen.colorSpace;
+  VkSurfaceCapabilitiesKHR caps;
+  VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice(), sc->surface_, &caps));
+  if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT))
+    return Error{"the window surface cannot be rendered to"};
+  sc->usage_ = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+               (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);  // screenshots
+  for (VkCompositeAlphaFlagBitsKHR a :
+       {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+        VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR, VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
+    if (caps.supportedCompositeAlpha & a) {
+      sc->compositeAlpha_ = a;
+      break;
+    }
   sc->build();
   return sc;
 }
 
 Swapchain::~Swapchain() {
+  VK_CHECK(vkQueueWaitIdle(ctx_.queue()));  // teardown: presents may still wait on semaphores
   destroyViews();
   if (swapchain_) vkDestroySwapchainKHR(ctx_.device(), swapchain_, nullptr);
   if (surface_) vkDestroySurfaceKHR(ctx_.instance(), surface_, nullptr);
@@ -43,7 +57,9 @@ Swapchain::~Swapchain() {
 
 void Swapchain::destroyViews() {
   for (VkImageView v : views_) vkDestroyImageView(ctx_.device(), v, nullptr);
+  for (VkSemaphore sem : renderFinished_) vkDestroySemaphore(ctx_.device(), sem, nullptr);
   views_.clear();
+  renderFinished_.clear();
 }
 
 bool Swapchain::build() {
@@ -51,6 +67,8 @@ bool Swapchain::build() {
   VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx_.physicalDevice(), surface_, &caps));
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
+  builtWidth_ = w;
+  builtHeight_ = h;
   if (caps.currentExtent.width != 0xFFFFFFFFu) {
     extent_ = caps.currentExtent;
   } else {
@@ -70,10 +88,10 @@ bool Swapchain::build() {
   ci.imageColorSpace = colorSpace_;
   ci.imageExtent = extent_;
   ci.imageArrayLayers = 1;
-  ci.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  ci.imageUsage = usage_;
   ci.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ci.preTransform = caps.currentTransform;
-  ci.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  ci.compositeAlpha = compositeAlpha_;
   ci.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always available
   ci.clipped = VK_TRUE;
   ci.oldSwapchain = swapchain_;
@@ -96,6 +114,10 @@ bool Swapchain::build() {
     VkImageView view;
     VK_CHECK(vkCreateImageView(ctx_.device(), &vci, nullptr, &view));
     views_.push_back(view);
+    VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore sem;
+    VK_CHECK(vkCreateSemaphore(ctx_.device(), &sci, nullptr, &sem));
+    renderFinished_.push_back(sem);
   }
   return true;
 }
@@ -109,7 +131,10 @@ bool Swapchain::recreate() {
 }
 
 bool Swapchain::acquire(VkSemaphore acquired, std::uint32_t* imageIndex) {
-  if (views_.empty() && !recreate()) return false;  // minimised
+  if (views_.empty() && !recreate()) {  // minimised: wait for the window to come back
+    glfwWaitEventsTimeout(0.1);
+    return false;
+  }
   const VkResult r = vkAcquireNextImageKHR(ctx_.device(), swapchain_, UINT64_MAX, acquired,
                                            VK_NULL_HANDLE, imageIndex);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) {
@@ -130,8 +155,8 @@ void Swapchain::present(std::uint32_t imageIndex, VkSemaphore renderFinished) {
   const VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  const bool resized = static_cast<std::uint32_t>(w) != extent_.width ||
-                       static_cast<std::uint32_t>(h) != extent_.height;
+  // Compared with the size the swapchain was built for (its extent may legitimately differ).
+  const bool resized = w != builtWidth_ || h != builtHeight_;
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR || resized) {
     recreate();
     return;

@@ -26,6 +26,9 @@ class Swapchain {
   VkExtent2D extent() const { return extent_; }
   VkImage image(std::uint32_t i) const { return images_[i]; }
   VkImageView view(std::uint32_t i) const { return views_[i]; }
+  // Signalled by the frame that renders image i and waited on by its present: one per image, so
+  // a semaphore is never re-signalled while an earlier present of another frame still waits.
+  VkSemaphore renderFinished(std::uint32_t i) const { return renderFinished_[i]; }
   std::uint32_t recreateCount() const { return recreateCount_; }
 
   // Acquires the next image, signalling `acquired`. Returns false when the swapchain had to be
@@ -50,6 +53,10 @@ class Swapchain {
   VkExtent2D extent_{};
   std::vector<VkImage> images_;
   std::vector<VkImageView> views_;
+  std::vector<VkSemaphore> renderFinished_;
+  VkImageUsageFlags usage_ = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  VkCompositeAlphaFlagBitsKHR compositeAlpha_ = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  int builtWidth_ = 0, builtHeight_ = 0;  // framebuffer size the swapchain was built for
   std::uint32_t recreateCount_ = 0;
 };
 

@@ -14,6 +14,9 @@ namespace vantage {
 namespace {
 
 using json::Json;
+
+constexpr std::size_t kMaxBaseChain = 64;
+constexpr std::uint64_t kMaxViewSpaceBytes = 64ull << 20;  // far above any authored view space
 using json::member;
 using json::element;
 
@@ -85,6 +88,10 @@ class PoseBuilder {
     if (auto it = done_.find(name); it != done_.end()) return it->second;
     if (!poses_.contains(name)) return Error{path + ": no pose named '" + name + "'"};
     if (inProgress_.count(name)) return Error{member("poses", name) + ".base: poses form a cycle"};
+    // Each base link recurses once: bound the chain so a hostile file cannot exhaust the stack.
+    if (inProgress_.size() >= kMaxBaseChain)
+      return Error{member("poses", name) + ".base: chain of bases deeper than " +
+                   std::to_string(kMaxBaseChain)};
     inProgress_[name] = true;
     auto pose = build(poses_[name], member("poses", name));
     inProgress_.erase(name);
@@ -341,6 +348,7 @@ Result<LoadedViewSpace> parseViewSpace(const std::string& text, const std::strin
 Result<LoadedViewSpace> loadViewSpace(const std::string& path, const ViewSpaceLoadOptions& options) {
   VANTAGE_TRY(bytes, readFile(path));
   if (bytes->empty()) return Error{path + ": empty file"};
+  if (bytes->size() > kMaxViewSpaceBytes) return Error{path + ": larger than 64 MiB"};
   const std::string text(bytes->begin(), bytes->end());
   VANTAGE_TRY(doc, json::parse(text, path));
   if (!doc->is_object() || !doc->contains("character") || !(*doc)["character"].is_string())

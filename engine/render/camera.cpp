@@ -1,5 +1,7 @@
 #include "render/camera.h"
 
+#include "core/math.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,12 +9,10 @@
 
 namespace vantage::render {
 
-glm::mat4 Camera::view() const { return glm::lookAtRH(position, target, up); }
+glm::mat4 Camera::view() const { return lookAtSafe(position, target, up); }
 
 glm::mat4 Camera::projection(float aspect) const {
-  glm::mat4 p = glm::perspectiveRH_ZO(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
-  p[1][1] = -p[1][1];
-  return p;
+  return perspectiveVulkan(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
 }
 
 Camera frameBox(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect,

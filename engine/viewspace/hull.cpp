@@ -18,6 +18,7 @@ Result<std::vector<HullTriangle>> convexHullOfUnitVectors(const std::vector<glm:
 
   // Qhull reports problems on a stream; they become our error message instead.
   std::unique_ptr<FILE, int (*)(FILE*)> sink(std::fopen("/dev/null", "w"), &std::fclose);
+  if (!sink) return Error{"barycentric weighting: cannot open /dev/null for Qhull's messages"};
   qhT qhData;
   qhT* qh = &qhData;
   qh_zero(qh, sink.get());

@@ -15,6 +15,11 @@ std::string viewPath(std::size_t s, std::size_t v) {
   return "samples[" + std::to_string(s) + "].views[" + std::to_string(v) + "]";
 }
 
+// Limits that keep validation linear-ish and every product in the hierarchy finite.
+constexpr std::size_t kMaxKeyViews = 4096;
+constexpr std::size_t kMaxStations = 64;
+constexpr float kMaxMagnitude = 1e6f;
+
 Status checkPose(const Pose& pose, const std::string& path, std::uint32_t joints,
                  std::uint32_t morphs) {
   if (pose.locals.size() != joints)
@@ -31,6 +36,9 @@ Status checkPose(const Pose& pose, const std::string& path, std::uint32_t joints
       return Error{path + ": joint " + std::to_string(j) + ": non-finite transform"};
     if (glm::length(glm::vec4(q.x, q.y, q.z, q.w)) < 1e-6f)
       return Error{path + ": joint " + std::to_string(j) + ": zero rotation quaternion"};
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(t.translation[i]) > kMaxMagnitude || std::abs(t.scale[i]) > kMaxMagnitude)
+        return Error{path + ": joint " + std::to_string(j) + ": translation or scale beyond 1e6"};
   }
   for (float w : pose.morphWeights)
     if (!std::isfinite(w)) return Error{path + ": non-finite morph weight"};
@@ -43,6 +51,10 @@ Status checkView(const KeyViewDesc& v, const std::string& path, std::size_t pose
   if (!finite(v.direction)) return Error{path + ".direction: must be finite"};
   if (glm::length(v.direction) < 1e-6f) return Error{path + ".direction: zero-length direction"};
   if (v.stations.empty()) return Error{path + ".stations: needs at least one station"};
+  if (v.stations.size() > kMaxStations)
+    return Error{path + ".stations: more than " + std::to_string(kMaxStations) + " stations"};
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(v.lookAt[i]) > kMaxMagnitude) return Error{path + ".lookAt: beyond 1e6"};
   for (std::size_t l = 0; l < v.stations.size(); ++l) {
     const StationDesc& st = v.stations[l];
     const std::string sp = path + ".stations[" + std::to_string(l) + "]";
@@ -97,6 +109,10 @@ Result<ViewSpace> buildViewSpace(ViewSpaceDesc desc) {
       return st.error();
   }
 
+  std::size_t total = 0;
+  for (const ViewSampleDesc& sample : desc.samples) total += sample.views.size();
+  if (total > kMaxKeyViews)
+    return Error{"samples: more than " + std::to_string(kMaxKeyViews) + " key views"};
   ViewSpace vs;
   std::size_t viewCount = 0;
   glm::vec3 lookAtSum(0.0f);

@@ -37,6 +37,14 @@ int inputError(const Error& e) {
   return kExitBadInput;
 }
 
+// With --validation, any validation message fails the command (it is a bug, reported as such).
+int validationResult(const gpu::Context& gpu) {
+  const std::uint32_t n = gpu.validationMessageCount();
+  if (n == 0) return kExitOk;
+  std::fprintf(stderr, "error: %u Vulkan validation message(s) (see above)\n", n);
+  return kExitBadInput;
+}
+
 const std::vector<std::string> kGpuFlags = {"--device"};
 
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {
@@ -251,7 +259,7 @@ int runRender(int argc, char** argv) {
     return inputError(st.error());
   VANTAGE_INFO("wrote %s (%ux%u, %s) in %.1f ms", out->c_str(), size.width, size.height,
                shot->description.c_str(), sw.elapsedMs());
-  return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
+  return validationResult(gpu);
 }
 
 int runValidate(int argc, char** argv) {
@@ -329,14 +337,14 @@ int viewLoop(gpu::Context& gpu, GLFWwindow* window, const Character& character,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
-    frames.submit(slot, true);
-    sc.present(imageIndex, slot.renderFinished);
+    frames.submit(slot, sc.renderFinished(imageIndex));
+    sc.present(imageIndex, sc.renderFinished(imageIndex));
     ++presented;
   }
   frames.waitAll();
   VANTAGE_INFO("presented %u frames in %.1f ms, %u swapchain recreations", presented,
                clock.elapsedMs(), sc.recreateCount());
-  return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
+  return validationResult(gpu);
 }
 
 }  // namespace
