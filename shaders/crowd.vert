@@ -10,6 +10,9 @@ layout(std430, set = 0, binding = 2) readonly buffer Instances { InstanceGpu ins
 layout(std430, set = 0, binding = 3) readonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Palettes { mat4 palettes[]; };
 
+// false: the raster-ceiling variant of `vantage bench` (same triangles, no skinning).
+layout(constant_id = 0) const bool kSkin = true;
+
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outColor;
@@ -23,8 +26,12 @@ void main() {
   const uint base = entry.y * frame.counts.z;
   const uint j[4] = uint[4](v.joints.x & 0xFFFFu, v.joints.x >> 16, v.joints.y & 0xFFFFu,
                             v.joints.y >> 16);
-  vec3 p = vec3(0.0), n = vec3(0.0);
-  for (int i = 0; i < 4; ++i) {
+  vec3 p = v.position.xyz, n = v.normal.xyz;
+  if (kSkin) {
+    p = vec3(0.0);
+    n = vec3(0.0);
+  }
+  for (int i = 0; i < 4 && kSkin; ++i) {
     const float w = v.weights[i];
     if (w == 0.0) continue;
     const mat4 m = palettes[base + j[i]];

@@ -32,7 +32,9 @@ BoundingSphere worldBound(const Archetype& archetype, const Instance& instance);
 // threshold by kLodHysteresis). Levels beyond the archetype's lodCount clamp to its last level.
 inline constexpr float kLodHysteresis = 0.15f;  // fraction of the threshold
 struct LodThresholds {
-  float pixels[3] = {60.0f, 16.0f, 0.0f};  // level k while projected radius >= pixels[k]
+  // Level k while the bound's projected radius (pixels) >= pixels[k]. The bound is conservative
+  // (about 1.4x the character's height as a radius), hence the large figures.
+  float pixels[3] = {90.0f, 40.0f, 0.0f};
 };
 std::uint32_t chooseLod(float projectedRadiusPixels, std::uint32_t previous, std::uint32_t lodCount,
                         const LodThresholds& thresholds = {});

@@ -31,6 +31,7 @@ struct GraphicsPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  const VkSpecializationInfo* vertexSpecialization = nullptr;
 };
 // Triangle lists, dynamic viewport/scissor, depth test LESS with writes, dynamic rendering.
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);

@@ -6,6 +6,7 @@
 
 #include "gpu/check.h"
 #include "vantage_shaders.h"
+#include "viewspace/evaluator.h"
 
 namespace vantage::render {
 
@@ -125,9 +126,20 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
   uploadStatic(crowd);
   createPipelines(colorFormat, depthFormat);
   createDescriptors(framesInFlight);
+  if (ctx.limits().timestampComputeAndGraphics) {
+    VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qci.queryCount = 5 * framesInFlight;
+    VK_CHECK(vkCreateQueryPool(ctx.device(), &qci, nullptr, &timestamps_));
+    timestampPeriodNs_ = ctx.limits().timestampPeriod;
+  }
+  timestampsWritten_.assign(framesInFlight, false);
+  timestampsOpen_.assign(framesInFlight, false);
 }
 
 CrowdRenderer::~CrowdRenderer() {
+  if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
+  vkDestroyPipeline(ctx_.device(), passThrough_, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_}) p->destroy();
 }
@@ -224,6 +236,11 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  const VkBool32 noSkin = VK_FALSE;
+  const VkSpecializationMapEntry entry{0, 0, sizeof noSkin};
+  const VkSpecializationInfo spec{1, &entry, sizeof noSkin, &noSkin};
+  desc.vertexSpecialization = &spec;
+  passThrough_ = gpu::createGraphicsPipeline(dev, desc);
 }
 
 namespace {
@@ -257,10 +274,11 @@ struct SetWriter {
 
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 30 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4 * framesInFlight}};
+  // Four pipelines per slot, plus the naive baseline's draw set (allocated when first used).
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 34 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 5 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 4 * framesInFlight;
+  pci.maxSets = 5 * framesInFlight;
   pci.poolSizeCount = 2;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
@@ -310,8 +328,23 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   std::memcpy(frames_[slot].mapped(), &f, sizeof f);
 }
 
+namespace {
+
+// Timestamps after all earlier work of the command buffer: pass boundaries.
+void stamp(VkCommandBuffer cb, VkQueryPool pool, std::uint32_t query) {
+  if (pool) vkCmdWriteTimestamp2(cb, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool, query);
+}
+
+}  // namespace
+
 void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   const Sets& s = sets_[slot];
+  if (timestamps_) {  // this slot's previous frame has retired: its queries may be reset
+    vkCmdResetQueryPool(cb, timestamps_, 5 * slot, 5);
+    timestampsWritten_[slot] = false;
+    timestampsOpen_[slot] = true;
+  }
+  stamp(cb, timestamps_, 5 * slot + 0);
   // The previous frame's passes and draw are done with the records, counters, stencils and
   // palettes before this frame resets and rewrites them (WAR across submissions).
   gpu::memoryBarrier(cb,
@@ -336,6 +369,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), 0, 0, 0};
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
+  stamp(cb, timestamps_, 5 * slot + 1);
   // Culling's counts and records are complete before finalize compacts them.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -345,6 +379,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.layout, 0, 1, &s.finalize, 0,
                           nullptr);
   vkCmdDispatch(cb, 1, 1, 1);
+  stamp(cb, timestamps_, 5 * slot + 2);
   // The blend dispatch size is read as an indirect argument; stencils by the blend shader.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -353,6 +388,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.layout, 0, 1, &s.blend, 0, nullptr);
   vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchBlend));
+  stamp(cb, timestamps_, 5 * slot + 3);
   // Palettes, draw lists and the compacted records feed the draw; everything may be copied out.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
@@ -361,8 +397,8 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
-void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.pipeline);
+void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, skinned ? draw_.pipeline : passThrough_);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &sets_[slot].draw,
                           0, nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
@@ -371,6 +407,85 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdDrawIndexedIndirectCount(cb, draws_.handle(), 0, counters_.handle(),
                                 offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
                                 sizeof(gpu::DrawCommandGpu));
+  if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
+    stamp(cb, timestamps_, 5 * slot + 4);
+    timestampsOpen_[slot] = false;
+    timestampsWritten_[slot] = true;
+  }
+}
+
+bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
+  if (!timestamps_ || !timestampsWritten_[slot]) return false;
+  std::uint64_t t[5];
+  if (vkGetQueryPoolResults(ctx_.device(), timestamps_, 5 * slot, 5, sizeof t, t, sizeof t[0],
+                            VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+    return false;
+  const double ms = timestampPeriodNs_ * 1e-6;
+  out->cull = double(t[1] - t[0]) * ms;
+  out->finalize = double(t[2] - t[1]) * ms;
+  out->blend = double(t[3] - t[2]) * ms;
+  out->draw = double(t[4] - t[3]) * ms;
+  return true;
+}
+
+std::uint64_t CrowdRenderer::memoryBytes() const {
+  std::uint64_t total = 0;
+  for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
+                          &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
+                          &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_})
+    total += b->size();
+  for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})
+    for (const Buffer& b : *list) total += b.size();
+  return total;
+}
+
+std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
+                                         const GlobalCamera& camera, VkExtent2D viewport) {
+  if (naivePalettes_.empty()) {  // first use: the baseline's host buffers and draw sets
+    const std::uint32_t capacity = std::max(instanceCount_, 1u);
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      naivePalettes_.emplace_back(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
+                                  kStorage, MemoryDomain::kUpload);
+      naiveDrawLists_.emplace_back(ctx_, VkDeviceSize{capacity} * sizeof(glm::uvec2), kStorage,
+                                   MemoryDomain::kUpload);
+      VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+      ai.descriptorPool = pool_;
+      ai.descriptorSetCount = 1;
+      ai.pSetLayouts = &draw_.setLayout;
+      VkDescriptorSet set;
+      VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
+      SetWriter{set}.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i])
+          .ssbo(naivePalettes_[i]).write(ctx_.device());
+      naiveSets_.push_back(set);
+    }
+  }
+  // CPU: cull and evaluate every character with the reference, one palette per visible one.
+  const float aspect = float(viewport.width) / float(std::max(viewport.height, 1u));
+  const Frustum frustum = frustumFromViewProj(camera.projection(aspect) * camera.view());
+  auto* palettes = static_cast<glm::mat4*>(naivePalettes_[slot].mapped());
+  auto* list = static_cast<glm::uvec2*>(naiveDrawLists_[slot].mapped());
+  std::vector<Evaluation> evals(crowd_.archetypes.size());
+  for (std::size_t a = 0; a < evals.size(); ++a) prepareEvaluation(*crowd_.archetypes[a].character, evals[a]);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &naiveSets_[slot],
+                          0, nullptr);
+  vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  std::uint32_t visible = 0;
+  for (std::uint32_t i = 0; i < instanceCount_; ++i) {
+    const Instance& in = crowd_.instances[i];
+    const Archetype& a = crowd_.archetypes[in.archetype];
+    const BoundingSphere s = worldBound(a, in);
+    if (!sphereIntersectsFrustum(frustum, s.center, s.radius)) continue;
+    Evaluation& e = evals[in.archetype];
+    evaluate(*a.character, *a.viewSpace, mapCamera(crowd_, in, camera), a.stencil, e);
+    std::memcpy(palettes + std::size_t{visible} * paletteStride_, e.palette.data(),
+                e.palette.size() * sizeof(glm::mat4));
+    list[visible] = glm::uvec2(i, visible);
+    const gpu::DrawCommandGpu& lod0 = bucketTemplate_[in.archetype * VANTAGE_MAX_LODS];
+    vkCmdDrawIndexed(cb, lod0.indexCount, 1, lod0.firstIndex, lod0.vertexOffset, visible);
+    ++visible;
+  }
+  return visible;
 }
 
 CrowdRenderer::Readback CrowdRenderer::readBack() {

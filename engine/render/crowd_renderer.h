@@ -52,7 +52,9 @@ class CrowdRenderer {
   // Records the compute passes (outside rendering).
   void recordCompute(VkCommandBuffer cb, std::uint32_t slot);
   // Records the draw (inside dynamic rendering with the formats given at construction).
-  void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
+  // `skinned` false draws the same records with a pass-through vertex shader: the raster
+  // ceiling that `vantage bench` compares against.
+  void recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned = true);
 
   // What the last frame computed, for tests and tools (submits copies and waits).
   struct Readback {
@@ -63,6 +65,22 @@ class CrowdRenderer {
     std::vector<gpu::DrawCommandGpu> draws;      // the compacted records (counters.drawCount.x)
   };
   Readback readBack();
+
+  // GPU time per pass of the frame last recorded in `slot`, from timestamp queries (ms). Valid
+  // once that frame has retired; false before the first frame or without timestamp support.
+  struct PassTimes {
+    double cull = 0, finalize = 0, blend = 0, draw = 0;
+  };
+  bool passTimes(std::uint32_t slot, PassTimes* out) const;
+
+  // Bytes of device memory the renderer allocated (buffers; the naive path's included).
+  std::uint64_t memoryBytes() const;
+
+  // The naive baseline of `vantage bench`: the CPU reference culls and evaluates every
+  // character (crowd/reference.h, viewspace/evaluator.h), writes palettes into host memory, and
+  // the frame issues one draw call per visible character at LOD 0. Returns the visible count.
+  std::uint32_t recordNaive(VkCommandBuffer cb, std::uint32_t slot, const GlobalCamera& camera,
+                            VkExtent2D viewport);
 
  private:
   void uploadStatic(const Crowd& crowd);
@@ -79,7 +97,14 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_;
   std::vector<gpu::Buffer> frames_;  // per frame in flight
+  std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
+  std::vector<VkDescriptorSet> naiveSets_;
+  VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 5 per frame slot
+  std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
+  std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
+  double timestampPeriodNs_ = 0.0;
   gpu::PipelineSet cull_, finalize_, blend_, draw_;
+  VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
     VkDescriptorSet cull, finalize, blend, draw;

@@ -79,6 +79,25 @@ case $case_name in
   render_viewspace)
     vs=$(dirname "$assets")/viewspaces/sphere_1a.json
     expect 0 'wrote' "" -- render "$vs" --camera 1,1.5,3 --out "$work/vs.png" --size 96x96 ;;
+  bench_smoke)
+    # Every pass, the naive baseline and both ceilings, under the validation layers.
+    vs=$(dirname "$assets")/viewspaces
+    expect 0 '' "" -- bench "$vs/sphere_1a.json,$vs/two_lookats_2.json" --characters 40,80 --frames 2 -bw 0 \
+      --size 160x90 --json "$work/bench.json" -bf "$work/bench.csv" -bt --validation
+    python3 - "$work/bench.json" <<'PY' || fail "bench JSON lacks fields"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["device"] and d["driver"] and "lp_num_threads" in d and d["startup_ms"] > 0
+for r in d["results"]:
+    for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
+              "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
+              "blend_fraction_of_copy_bandwidth", "frame_times_ms"]:
+        assert k in r, k
+    assert set(r["gpu_ms"]) == {"cull", "finalize", "blend", "draw"}
+assert [r["characters"] for r in d["results"]] == [40, 80]
+PY
+    [ "$(wc -l <"$work/bench.csv")" -eq 3 ] || fail "bench CSV should have a header and 2 rows" ;;
+  bench_bad_count) expect 2 '' "" -- bench x.json --characters 0 ;;
   view_xvfb)
     # A real window on a virtual X server: 40 frames with a resize at frame 10, validation on.
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$fig" --size 320x240 --frames 40 \

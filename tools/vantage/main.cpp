@@ -1,4 +1,5 @@
 // vantage: the command-line front end of the engine.
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -20,6 +21,10 @@ const char kUsage[] =
     "  pose VIEWSPACE.json --camera X,Y,Z [--look-at X,Y,Z] [--time T]\n"
     "       [--weights continuous|barycentric|inverse-distance] [-r N] [--json] [--asset-root DIR]\n"
     "         evaluate a view space for one camera: print the stencil and the blended pose\n"
+    "  bench VIEWSPACE.json[,...] [--characters 1000,10000] [--frames N] [--size WxH]\n"
+    "       [--json FILE] [--csv FILE] [--png FILE] [--no-naive] [-b] [-bw S] [-br S] [-bf FILE] [-bt]\n"
+    "         the GPU crowd pipeline on a synthetic stadium of those archetypes: frame times,\n"
+    "         GPU pass times, and naive / raster / bandwidth ratios measured in the same run\n"
     "  devices              list Vulkan devices\n"
     "  --version            print the version\n"
     "\n"
@@ -29,6 +34,7 @@ const char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto processStart = std::chrono::steady_clock::now();
   using namespace vantage::cli;
   if (argc < 2) {
     std::fputs(kUsage, stderr);
@@ -48,6 +54,7 @@ int main(int argc, char** argv) {
   if (command == "view") return runView(argc, argv);
   if (command == "devices") return runDevices(argc, argv);
   if (command == "pose") return runPose(argc, argv);
+  if (command == "bench") return runBench(argc, argv, processStart);
   std::fprintf(stderr, "vantage: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return kExitUsage;
 }

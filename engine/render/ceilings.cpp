@@ -1,0 +1,84 @@
+#include "render/ceilings.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "gpu/check.h"
+#include "gpu/pipeline.h"
+#include "gpu/resources.h"
+#include "vantage_shaders.h"
+
+namespace vantage::render {
+
+double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repeats) {
+  const VkDevice dev = ctx.device();
+  bytes = std::max<std::uint64_t>(bytes / 16 * 16, 16);
+  gpu::Buffer src(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                  gpu::MemoryDomain::kDevice);
+  gpu::Buffer dst(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::kDevice);
+  gpu::PipelineSet p;
+  p.device = dev;
+  constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
+  p.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs},
+                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs}});
+  p.layout = gpu::createPipelineLayout(dev, p.setLayout, sizeof(std::uint32_t), kCs);
+  p.pipeline = gpu::createComputePipeline(dev, p.layout, shaders::copy_comp);
+  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
+  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pci.maxSets = 1;
+  pci.poolSizeCount = 1;
+  pci.pPoolSizes = &size;
+  VkDescriptorPool pool;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = pool;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &p.setLayout;
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+  const VkDescriptorBufferInfo infos[2] = {{src.handle(), 0, VK_WHOLE_SIZE}, {dst.handle(), 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[2];
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set;
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+  ctx.submitAndWait([&](VkCommandBuffer cb) {
+    vkCmdFillBuffer(cb, src.handle(), 0, VK_WHOLE_SIZE, 0x5A5A5A5Au);
+    // The fill lands before the copies read it (and before later submissions).
+    gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  });
+  // Wall-clock timing of whole submissions, minus an empty submission's cost: timestamps are not
+  // trustworthy on every driver (lavapipe's do not bracket compute work).
+  auto timeSubmit = [&](bool copy) {
+    const auto start = std::chrono::steady_clock::now();
+    ctx.submitAndWait([&](VkCommandBuffer cb) {
+      if (!copy) return;
+      const std::uint32_t count = std::uint32_t(bytes / 16);
+      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+      vkCmdPushConstants(cb, p.layout, kCs, 0, sizeof count, &count);
+      vkCmdDispatch(cb, (count + 255) / 256, 1, 1);
+      // This copy finishes before the next one overwrites dst (WAW across submissions).
+      gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    });
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  double empty = 1e9, best = 1e9;
+  for (int r = 0; r < repeats; ++r) {
+    empty = std::min(empty, timeSubmit(false));
+    best = std::min(best, timeSubmit(true));
+  }
+  vkDestroyDescriptorPool(dev, pool, nullptr);
+  p.destroy();
+  const double seconds = std::max(best - empty, 1e-9);
+  return 2.0 * double(bytes) / seconds * 1e-9;
+}
+
+}  // namespace vantage::render

@@ -1,0 +1,309 @@
+// `vantage bench`: the GPU crowd pipeline on a stadium-like grid, with the ratios that make its
+// figures meaningful measured in the same run: a naive baseline (CPU evaluation + one draw call
+// per character), the raster ceiling (the same triangles through a pass-through vertex shader)
+// and the bandwidth ceiling (a plain compute copy).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "commands.h"
+#include "core/log.h"
+#include "crowd/scenes.h"
+#include "gpu/commands.h"
+#include "gpu/image_io.h"
+#include "io/viewspace_json.h"
+#include "render/ceilings.h"
+#include "render/crowd_renderer.h"
+#include "render/target.h"
+
+namespace vantage::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<std::uint32_t> counts{1000, 10000};
+  std::uint32_t frames = 30;      // measured frames (or -br seconds)
+  double warmupSeconds = 0.5;     // -bw
+  double runSeconds = 0.0;        // -br: 0 = use frames
+  Size size{1280, 720};
+  std::string json, csv, png;
+  bool frameTimes = false;        // -bt
+  bool naive = true;
+};
+
+struct BenchResult {
+  std::uint32_t characters = 0;
+  std::vector<double> frameMs;
+  double medianMs = 0, p95Ms = 0;
+  render::CrowdRenderer::PassTimes passes;
+  std::uint32_t visible = 0;
+  std::uint64_t triangles = 0;
+  double memoryMb = 0, naiveMs = 0, ceilingMs = 0, blendGBps = 0, copyGBps = 0;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
+}
+
+Result<std::vector<std::uint32_t>> parseCounts(const std::string& text) {
+  std::vector<std::uint32_t> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    VANTAGE_TRY(n, parseUint("--characters", item, 1, 1000000));
+    out.push_back(*n);
+  }
+  if (out.empty()) return Error{"--characters: expected a list like 1000,10000"};
+  return out;
+}
+
+Result<BenchOptions> parseOptions(const Args& args) {
+  BenchOptions o;
+  if (auto v = args.get("--characters")) {
+    VANTAGE_TRY(c, parseCounts(*v));
+    o.counts = *c;
+  }
+  if (auto v = args.get("--frames")) {
+    VANTAGE_TRY(f, parseUint("--frames", *v, 1, 100000));
+    o.frames = *f;
+  }
+  if (auto v = args.get("--size")) {
+    VANTAGE_TRY(s, parseSize("--size", *v));
+    o.size = *s;
+  }
+  if (auto v = args.get("-bw")) {
+    VANTAGE_TRY(s, parseFloat("-bw", *v));
+    o.warmupSeconds = std::max(0.0f, *s);
+  }
+  if (auto v = args.get("-br")) {
+    VANTAGE_TRY(s, parseFloat("-br", *v));
+    o.runSeconds = std::max(0.0f, *s);
+  }
+  o.json = args.get("--json").value_or("");
+  o.csv = args.get("--csv").value_or(args.get("-bf").value_or(""));
+  o.png = args.get("--png").value_or("");
+  o.frameTimes = args.has("-bt");
+  o.naive = !args.has("--no-naive");
+  return o;
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Frames through the ring; `record` fills one frame's command buffer. Returns per-frame wall
+// times at steady state (interval between successive frame starts, which wait on the frame two
+// back: the pipeline's throughput).
+template <class Record>
+std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Record&& record,
+                              std::uint32_t frames, bool warm) {
+  std::vector<double> times;
+  auto phaseStart = Clock::now();
+  auto last = Clock::now();
+  for (std::uint32_t i = 0;; ++i) {
+    if (warm && msSince(phaseStart) >= o.warmupSeconds * 1e3 && i >= 3) break;
+    if (!warm && (o.runSeconds > 0 ? msSince(phaseStart) >= o.runSeconds * 1e3 : i >= frames)) break;
+    gpu::FrameSlot& slot = ring.begin();
+    const auto now = Clock::now();
+    if (i > 0) times.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+    last = now;
+    record(slot, i);
+    ring.submit(slot);
+  }
+  ring.waitAll();
+  return times;
+}
+
+BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::uint32_t count,
+                     const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart) {
+  BenchResult r;
+  r.characters = count;
+  Crowd crowd;
+  crowd.archetypes = std::move(archetypes);
+  StadiumGridOptions grid;
+  grid.characters = count;
+  fillStadiumGrid(crowd, grid);
+  const VkExtent2D extent{o.size.width, o.size.height};
+  gpu::FrameRing ring(gpu);
+  render::CrowdRenderer renderer(gpu, crowd, render::kOffscreenColorFormat, render::kDepthFormat, ring.size());
+  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  for (std::uint32_t i = 0; i < ring.size(); ++i)
+    targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
+  const glm::vec4 sky(0.42f, 0.50f, 0.60f, 1.0f);
+  float t = 0.0f;
+  std::vector<render::CrowdRenderer::PassTimes> passes;
+  auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
+    render::CrowdRenderer::PassTimes p;
+    if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
+    renderer.update(slot.index, stadiumCamera(grid, t), extent, {});
+    t += 1.0f / 30.0f;
+    renderer.recordCompute(slot.cmd, slot.index);
+    targets[slot.index]->begin(slot.cmd, sky);
+    renderer.recordDraw(slot.cmd, slot.index);
+    targets[slot.index]->endAndCopy(slot.cmd);
+  };
+  if (firstFrameMs) {  // startup: process start to the first finished frame
+    gpu::FrameSlot& slot = ring.begin();
+    crowdFrame(slot, 0);
+    ring.submit(slot);
+    ring.waitAll();
+    *firstFrameMs = msSince(processStart);
+  }
+  runFrames(ring, o, crowdFrame, 0, true);
+  passes.clear();
+  r.frameMs = runFrames(ring, o, crowdFrame, o.frames, false);
+  r.medianMs = percentile(r.frameMs, 0.5);
+  r.p95Ms = percentile(r.frameMs, 0.95);
+  for (const auto& p : passes) {
+    r.passes.cull += p.cull / passes.size();
+    r.passes.finalize += p.finalize / passes.size();
+    r.passes.blend += p.blend / passes.size();
+    r.passes.draw += p.draw / passes.size();
+  }
+  const auto rb = renderer.readBack();
+  r.visible = rb.counters.visible.x;
+  for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
+  r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
+  if (!o.png.empty() && count == o.counts.back()) {
+    auto px = targets[0]->pixels();
+    if (auto st = gpu::writePng(o.png, extent.width, extent.height, px); !st)
+      VANTAGE_WARN("%s", st.error().message.c_str());
+  }
+  // Raster ceiling: the same records (the last frame's draw lists) with a pass-through shader.
+  const auto ceiling = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
+    targets[slot.index]->begin(slot.cmd, sky);
+    renderer.recordDraw(slot.cmd, slot.index, false);
+    targets[slot.index]->endAndCopy(slot.cmd);
+  }, std::max(5u, o.frames / 3), false);
+  r.ceilingMs = percentile(ceiling, 0.5);
+  if (o.naive) {
+    const auto naive = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
+      const GlobalCamera cam = stadiumCamera(grid, t);
+      renderer.update(slot.index, cam, extent, {});
+      targets[slot.index]->begin(slot.cmd, sky);
+      renderer.recordNaive(slot.cmd, slot.index, cam, extent);
+      targets[slot.index]->endAndCopy(slot.cmd);
+    }, std::max(3u, o.frames / 5), false);
+    r.naiveMs = percentile(naive, 0.5);
+  }
+  // Bandwidth: what blend moves (stencil, key-pose transforms, palette entries in; palettes out)
+  // against a plain copy of a buffer the size of the palettes.
+  std::uint64_t blendBytes = 0;
+  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.visible, std::uint32_t(rb.stencils.size())); ++i) {
+    const Archetype& a = crowd.archetypes[crowd.instances[rb.stencils[i].header.y].archetype];
+    const std::uint64_t nodes = a.character->nodes.size(), entries = a.character->palette.size();
+    blendBytes += sizeof(gpu::StencilGpu) + 2 * rb.stencils[i].header.x * nodes * sizeof(gpu::JointTransformGpu) +
+                  entries * (sizeof(gpu::PaletteEntryGpu) + sizeof(glm::mat4));
+  }
+  r.copyGBps = render::measureCopyBandwidthGBps(gpu, std::max<std::uint64_t>(blendBytes, 64ull << 20));
+  r.blendGBps = r.passes.blend > 0 ? double(blendBytes) / (r.passes.blend * 1e-3) * 1e-9 : 0.0;
+  return r;
+}
+
+}  // namespace
+
+int runBench(int argc, char** argv, std::chrono::steady_clock::time_point processStart) {
+  auto args = parse(argc, argv, 2,
+                    {"--characters", "--frames", "--size", "--json", "--csv", "--png", "--device",
+                     "-bw", "-br", "-bf"},
+                    {"-b", "-bt", "--validation", "--no-naive"});
+  if (!args) {
+    std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", args.error().message.c_str());
+    return kExitUsage;
+  }
+  auto options = parseOptions(*args);
+  if (!options) {
+    std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", options.error().message.c_str());
+    return kExitUsage;
+  }
+  if (args->positional.size() != 1) {
+    std::fprintf(stderr, "vantage bench: expected VIEWSPACE.json[,VIEWSPACE.json...] (see vantage --help)\n");
+    return kExitUsage;
+  }
+  // Until scene files exist, the input names the archetypes' view spaces; the layout is the
+  // synthetic stadium grid (crowd/scenes.h).
+  std::vector<Archetype> archetypes;
+  std::stringstream ss(args->positional[0]);
+  std::string file;
+  while (std::getline(ss, file, ',')) {
+    auto loaded = loadViewSpace(file);
+    if (!loaded) return std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str()), kExitBadInput;
+    auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
+    auto a = makeArchetype(loaded->character, vs, loaded->stencil);
+    if (!a) return std::fprintf(stderr, "error: %s: %s\n", file.c_str(), a.error().message.c_str()), kExitBadInput;
+    archetypes.push_back(std::move(a).value());
+  }
+
+  gpu::ContextOptions co;
+  co.device = args->get("--device").value_or("");
+  co.validation = args->has("--validation");
+  auto ctx = gpu::Context::create(co);
+  if (!ctx) return std::fprintf(stderr, "error: %s\n", ctx.error().message.c_str()), kExitBadInput;
+  gpu::Context& gpu = **ctx;
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  VANTAGE_INFO("device: %s (%s), LP_NUM_THREADS=%s", gpu.info().name.c_str(),
+               gpu.info().driverVersion.c_str(), lp ? lp : "unset");
+
+  std::vector<BenchResult> results;
+  double startupMs = 0.0;
+  for (std::uint32_t count : options->counts) {
+    results.push_back(benchOne(gpu, archetypes, count, *options, results.empty() ? &startupMs : nullptr,
+                               processStart));
+    const BenchResult& r = results.back();
+    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, "
+                 "cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, %.1f MB, naive %.1f ms",
+                 r.characters, r.medianMs, r.p95Ms, r.visible, (unsigned long long)r.triangles,
+                 r.passes.cull, r.passes.finalize, r.passes.blend, r.passes.draw, r.memoryMb, r.naiveMs);
+  }
+
+  nlohmann::json out;
+  out["device"] = gpu.info().name;
+  out["driver"] = gpu.info().driverVersion;
+  out["lp_num_threads"] = lp ? std::atoi(lp) : 0;
+  out["size"] = std::to_string(options->size.width) + "x" + std::to_string(options->size.height);
+  out["results"] = nlohmann::json::array();
+  for (const BenchResult& r : results) {
+    nlohmann::json j;
+    j["characters"] = r.characters;
+    j["median_frame_ms"] = r.medianMs;
+    j["p95_frame_ms"] = r.p95Ms;
+    j["gpu_ms"] = {{"cull", r.passes.cull}, {"finalize", r.passes.finalize},
+                   {"blend", r.passes.blend}, {"draw", r.passes.draw}};
+    j["visible"] = r.visible;
+    j["triangles"] = r.triangles;
+    j["gpu_memory_mb"] = r.memoryMb;
+    j["naive_frame_ms"] = r.naiveMs;
+    j["speedup_vs_naive"] = r.medianMs > 0 && r.naiveMs > 0 ? r.naiveMs / r.medianMs : 0.0;
+    j["raster_ceiling_frame_ms"] = r.ceilingMs;
+    j["fraction_of_raster_ceiling"] = r.medianMs > 0 ? r.ceilingMs / r.medianMs : 0.0;
+    j["blend_gbps"] = r.blendGBps;
+    j["copy_gbps"] = r.copyGBps;
+    j["blend_fraction_of_copy_bandwidth"] = r.copyGBps > 0 ? r.blendGBps / r.copyGBps : 0.0;
+    if (options->frameTimes) j["frame_times_ms"] = r.frameMs;
+    out["results"].push_back(j);
+  }
+  out["startup_ms"] = startupMs;
+  std::printf("%s\n", out.dump(2).c_str());
+  if (!options->json.empty()) std::ofstream(options->json) << out.dump(2) << "\n";
+  if (!options->csv.empty()) {
+    std::ofstream csv(options->csv);
+    csv << "device,driver,lp_num_threads,characters,frames,median_frame_ms,p95_frame_ms,fps,visible,"
+           "triangles,speedup_vs_naive\n";
+    for (const auto& j : out["results"])
+      csv << '"' << gpu.info().name << "\",\"" << gpu.info().driverVersion << "\"," << (lp ? lp : "")
+          << ',' << j["characters"] << ',' << results.front().frameMs.size() << ',' << j["median_frame_ms"]
+          << ',' << j["p95_frame_ms"] << ',' << 1000.0 / std::max(1e-9, j["median_frame_ms"].get<double>())
+          << ',' << j["visible"] << ',' << j["triangles"] << ',' << j["speedup_vs_naive"] << "\n";
+  }
+  return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
+}
+
+}  // namespace vantage::cli
