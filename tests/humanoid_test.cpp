@@ -107,9 +107,16 @@ TEST_P(HumanoidTest, FeetOnTheFloorHeadAtHeightFacingPlusZ) {
   ASSERT_TRUE(model.ok());
   const Character c = roundTrip(*model, hm::Container::kGltf);
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const vantage::Vertex& v : c.vertices) {
-    lo = glm::min(lo, v.position);
-    hi = glm::max(hi, v.position);
+  for (const vantage::Primitive& prim : c.primitives) {
+    if (prim.lod != 0) continue;
+    for (std::uint32_t i = prim.firstVertex; i < prim.firstVertex + prim.vertexCount; ++i) {
+      lo = glm::min(lo, c.vertices[i].position);
+      hi = glm::max(hi, c.vertices[i].position);
+    }
+  }
+  for (const vantage::Vertex& v : c.vertices) {  // no level reaches below the floor or above the head
+    EXPECT_GE(v.position.y, -1e-4f);
+    EXPECT_LE(v.position.y, p.height * (1.0f + 1e-4f));
   }
   EXPECT_NEAR(lo.y, 0.0f, 1e-4f);
   EXPECT_NEAR(hi.y, p.height, 1e-4f * p.height);
@@ -152,7 +159,9 @@ TEST_P(HumanoidTest, EveryLodHasUnitNormalsNormalisedWeightsAndClosedParts) {
                            glm::min(vert.weights.z, vert.weights.w)),
                   0.0f);
       }
-      EXPECT_GT(signedVolume(c, prim), 0.0) << "lod " << lod << " " << c.materials[prim.material].name;
+      if (lod < 2) {  // the far level is open, double-sided quads by design
+        EXPECT_GT(signedVolume(c, prim), 0.0) << "lod " << lod << " " << c.materials[prim.material].name;
+      }
     }
     EXPECT_EQ(primitives, 4u) << "lod " << lod;
     EXPECT_LT(triangles, previous) << "lod " << lod;
@@ -163,14 +172,15 @@ TEST_P(HumanoidTest, EveryLodHasUnitNormalsNormalisedWeightsAndClosedParts) {
 INSTANTIATE_TEST_SUITE_P(Variants, HumanoidTest, ::testing::ValuesIn(variants()),
                          [](const auto& test) { return std::string(test.param.name); });
 
-TEST(Humanoid, DefaultIsInTheTriangleBudgetWithQuarterAndSixteenthLods) {
+TEST(Humanoid, DefaultIsInTheTriangleBudgetWithQuarterLodAndStickFigure) {
   hm::HumanoidStats stats;
   auto model = hm::build({}, &stats);
   ASSERT_TRUE(model.ok());
   EXPECT_GE(stats.triangles[0], 2000u);
   EXPECT_LE(stats.triangles[0], 4000u);
   EXPECT_NEAR(double(stats.triangles[1]), stats.triangles[0] / 4.0, stats.triangles[0] / 16.0);
-  EXPECT_NEAR(double(stats.triangles[2]), stats.triangles[0] / 16.0, stats.triangles[0] / 32.0);
+  EXPECT_GE(stats.triangles[2], 20u);  // the far level: a few triangles per body segment
+  EXPECT_LE(stats.triangles[2], 64u);
 }
 
 TEST(Humanoid, Lod0NodeReferencesTheOthersThroughMsftLod) {

@@ -41,8 +41,9 @@ using Body = std::array<Region, kRegionCount>;
 Skeleton buildSkeleton(const HumanoidParams& params);
 Body buildBody(const HumanoidParams& params, const Skeleton& skeleton);
 
-// lods[0] is `body` (vertex-cache and fetch optimised), lods[1] and lods[2] are simplified to
-// about 1/4 and 1/16 of its triangles, region by region.
-std::array<Body, kLodCount> buildLods(Body body);
+// lods[0] is `body` (vertex-cache and fetch optimised), lods[1] is simplified to about 1/4 of its
+// triangles region by region (meshoptimizer), lods[2] is a stick figure of crossed quads, about
+// 50 triangles, that still shows the pose from any side.
+std::array<Body, kLodCount> buildLods(Body body, const Skeleton& skeleton);
 
 }  // namespace vantage::humanoid

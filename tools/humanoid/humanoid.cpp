@@ -60,7 +60,7 @@ Status validate(const HumanoidParams& p) {
 Result<tinygltf::Model> build(const HumanoidParams& params, HumanoidStats* stats) {
   if (auto st = validate(params); !st) return st.error();
   const Skeleton skeleton = buildSkeleton(params);
-  const std::array<Body, kLodCount> lods = buildLods(buildBody(params, skeleton));
+  const std::array<Body, kLodCount> lods = buildLods(buildBody(params, skeleton), skeleton);
   if (stats) {
     for (int lod = 0; lod < kLodCount; ++lod) {
       stats->triangles[std::size_t(lod)] = stats->vertices[std::size_t(lod)] = 0;

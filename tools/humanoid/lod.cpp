@@ -1,4 +1,4 @@
-// The LOD chain, built with meshoptimizer. The generator emits shared (indexed) vertices from the
+// The LOD chain: meshoptimizer for the middle level, a crossed-quad stick figure for the far one. The generator emits shared (indexed) vertices from the
 // start, so meshopt_generateVertexRemap would find nothing to merge and is not used. Simplifying
 // by edge collapse keeps a subset of the original vertices, so their skin weights and smooth
 // normals stay valid as they are.
@@ -45,18 +45,71 @@ Region simplified(const Region& src, float ratio, float maxError) {
   return out;
 }
 
+// Two crossed quads along a bone from `a` to `b`, `width` wide, rigidly bound to `joint`: from
+// any side the segment shows as a strip, so limbs (arms up, arms down) still read at a distance.
+void addCrossedQuads(Region& r, const glm::vec3& a, const glm::vec3& b, float width, Joint joint) {
+  const glm::vec3 axis = glm::normalize(b - a);
+  const glm::vec3 ref = std::abs(axis.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0);
+  const glm::vec3 across[2] = {glm::normalize(glm::cross(axis, ref)),
+                               glm::normalize(glm::cross(axis, glm::cross(axis, ref)))};
+  for (const glm::vec3& side : across) {
+    const glm::vec3 h = 0.5f * width * side;
+    const glm::vec3 normal = glm::normalize(glm::cross(axis, side));
+    const std::uint32_t base = std::uint32_t(r.vertices.size());
+    for (const glm::vec3& p : {a - h, a + h, b + h, b - h}) {
+      BodyVertex v;
+      v.position = p;
+      v.normal = normal;
+      v.joints = {std::uint8_t(joint), 0, 0, 0};
+      v.weights = {1.0f, 0.0f, 0.0f, 0.0f};
+      r.vertices.push_back(v);
+    }
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) r.indices.push_back(base + i);
+  }
+}
+
+// The far level: 4 triangles per body segment, about 50 in all (the simplified mesh of the same
+// size keeps about 240), bound rigidly to the segment's joint.
+Body stickFigure(const Skeleton& sk) {
+  const auto& at = sk.position;
+  const float m = sk.scale;
+  Body body;
+  auto seg = [&](RegionKind region, Joint from, Joint to, float width, Joint bind) {
+    addCrossedQuads(body[region], at[from], at[to], width * m, bind);
+  };
+  seg(kTrousers, kHips, kSpine, 0.30f, kHips);
+  seg(kShirt, kSpine, kNeck, 0.34f, kChest);
+  addCrossedQuads(body[kSkin], at[kNeck], at[kHead] + glm::vec3(0.0f, 0.205f * m, 0.0f), 0.2f * m, kHead);
+  for (int side = 0; side < 2; ++side) {
+    const bool l = side == 0;
+    seg(kShirt, l ? kUpperArmL : kUpperArmR, l ? kLowerArmL : kLowerArmR, 0.10f, l ? kUpperArmL : kUpperArmR);
+    seg(kShirt, l ? kLowerArmL : kLowerArmR, l ? kHandL : kHandR, 0.09f, l ? kLowerArmL : kLowerArmR);
+    seg(kTrousers, l ? kUpperLegL : kUpperLegR, l ? kLowerLegL : kLowerLegR, 0.15f, l ? kUpperLegL : kUpperLegR);
+    seg(kTrousers, l ? kLowerLegL : kLowerLegR, l ? kFootL : kFootR, 0.12f, l ? kLowerLegL : kLowerLegR);
+    const Joint foot = l ? kFootL : kFootR;
+    const glm::vec3 toe(at[foot].x, 0.02f * m, at[foot].z + 0.14f * m);  // stays above the floor
+    addCrossedQuads(body[kShoes], at[foot], toe, 0.1f * m, foot);
+  }
+  return body;
+}
+
 }  // namespace
 
-std::array<Body, kLodCount> buildLods(Body body) {
-  // Error bounds are generous: the far LODs exist to be cheap at a few dozen pixels tall.
-  constexpr std::array<float, kLodCount> kRatio = {1.0f, 0.25f, 1.0f / 16.0f};
-  constexpr std::array<float, kLodCount> kMaxError = {0.0f, 0.05f, 0.25f};
+std::array<Body, kLodCount> buildLods(Body body, const Skeleton& skeleton) {
+  // LOD1: meshoptimizer at a quarter of the triangles; LOD2: the stick figure.
   std::array<Body, kLodCount> lods;
   for (Region& r : body) optimise(r);
   lods[0] = std::move(body);
-  for (int lod = 1; lod < kLodCount; ++lod)
-    for (int region = 0; region < kRegionCount; ++region)
-      lods[lod][region] = simplified(lods[0][region], kRatio[lod], kMaxError[lod]);
+  for (int region = 0; region < kRegionCount; ++region)
+    lods[1][region] = simplified(lods[0][region], 0.25f, 0.05f);
+  lods[2] = stickFigure(skeleton);
+  // Keep the far level inside the full body's height: no quad corner below the floor or above
+  // the head (the bound and the floor contact stay those of LOD0).
+  float top = 0.0f;
+  for (const Region& r : lods[0])
+    for (const BodyVertex& v : r.vertices) top = std::max(top, v.position.y);
+  for (Region& r : lods[2])
+    for (BodyVertex& v : r.vertices) v.position.y = std::clamp(v.position.y, 0.0f, top);
   return lods;
 }
 
