@@ -3,6 +3,7 @@
 // synchronization validation, and proof that the validation hook really fails a test.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -178,6 +179,30 @@ TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
     frames.submit(slot);
   }
   frames.waitAll();
+}
+
+// A pipeline cache file from elsewhere (or garbage) is ignored; the context saves a valid one
+// for this device when it is destroyed.
+TEST(GpuPipelineCache, DamagedFileIsIgnoredAndAValidOneIsSaved) {
+  const std::string path = ::testing::TempDir() + "/vantage_cache_test.bin";
+  { std::ofstream(path, std::ios::binary) << "not a pipeline cache at all, just some bytes here"; }
+  {
+    gpu::ContextOptions options;
+    options.validation = true;
+    options.pipelineCachePath = path;
+    auto ctx = gpu::Context::create(options);
+    ASSERT_TRUE(ctx.ok()) << ctx.error().message;
+    ASSERT_NE((*ctx)->pipelineCache(), VK_NULL_HANDLE);
+    auto c = importGltf(asset("RiggedFigure/RiggedFigure.glb"));
+    ASSERT_TRUE(c.ok());
+    render::CharacterRenderer renderer(**ctx, *c, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+    EXPECT_EQ((*ctx)->validationMessageCount(), 0u) << (*ctx)->lastValidationMessage();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::uint32_t header[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  EXPECT_GE(header[0], 32u);  // header size
+  EXPECT_EQ(header[1], std::uint32_t(VK_PIPELINE_CACHE_HEADER_VERSION_ONE));
 }
 
 // The validation hook must be able to fail: a deliberately invalid call is counted.

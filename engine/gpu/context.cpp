@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 
 #include <GLFW/glfw3.h>
@@ -324,12 +327,73 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->oneShotPool_));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VK_CHECK(vkCreateFence(ctx->device_, &fci, nullptr, &ctx->oneShotFence_));
+  if (!options.pipelineCachePath.empty()) ctx->loadPipelineCache(options.pipelineCachePath);
   return ctx;
+}
+
+std::string defaultPipelineCachePath() {
+  if (const char* env = std::getenv("VANTAGE_PIPELINE_CACHE")) return env;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return std::string(xdg) + "/vantage/pipelines.bin";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::string(home) + "/.cache/vantage/pipelines.bin";
+  return "";
+}
+
+void Context::loadPipelineCache(const std::string& path) {
+  pipelineCachePath_ = path;
+  std::vector<std::uint8_t> data;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) < (256u << 20)) {
+    std::ifstream in(path, std::ios::binary);
+    data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // Use the data only if its header names this very device and driver (VkPipelineCacheHeader-
+  // VersionOne); drivers check too, but a damaged file must never reach one.
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  struct Header {
+    std::uint32_t size, version, vendor, device;
+    std::uint8_t uuid[VK_UUID_SIZE];
+  } h{};
+  bool valid = data.size() >= sizeof h;
+  if (valid) {
+    std::memcpy(&h, data.data(), sizeof h);
+    valid = h.size >= sizeof h && h.size <= data.size() &&
+            h.version == VK_PIPELINE_CACHE_HEADER_VERSION_ONE && h.vendor == props.vendorID &&
+            h.device == props.deviceID && !std::memcmp(h.uuid, props.pipelineCacheUUID, VK_UUID_SIZE);
+  }
+  VkPipelineCacheCreateInfo ci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  ci.initialDataSize = valid ? data.size() : 0;
+  ci.pInitialData = valid ? data.data() : nullptr;
+  VK_CHECK(vkCreatePipelineCache(device_, &ci, nullptr, &pipelineCache_));
+  VANTAGE_DEBUG("pipeline cache %s: %s", path.c_str(), valid ? "loaded" : "starting empty");
+}
+
+void Context::savePipelineCache() const {
+  if (!pipelineCache_ || pipelineCachePath_.empty()) return;
+  std::size_t size = 0;
+  if (vkGetPipelineCacheData(device_, pipelineCache_, &size, nullptr) != VK_SUCCESS) return;
+  std::vector<std::uint8_t> data(size);
+  if (vkGetPipelineCacheData(device_, pipelineCache_, &size, data.data()) != VK_SUCCESS) return;
+  // Written beside the target and renamed: a crash never leaves half a cache behind.
+  std::error_code ec;
+  const std::filesystem::path target(pipelineCachePath_);
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
+  const std::string tmp = pipelineCachePath_ + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return;  // an unwritable cache folder only costs startup time
+    out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(size));
+  }
+  std::filesystem::rename(tmp, target, ec);
 }
 
 Context::~Context() {
   if (device_) {
     vkDeviceWaitIdle(device_);  // teardown only
+    savePipelineCache();
+    if (pipelineCache_) vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
     vkDestroyFence(device_, oneShotFence_, nullptr);
     vkDestroyCommandPool(device_, oneShotPool_, nullptr);
     vkDestroyDevice(device_, nullptr);

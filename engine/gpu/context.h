@@ -25,7 +25,14 @@ struct ContextOptions {
   bool validation = false;      // enable VK_LAYER_KHRONOS_validation
   bool syncValidation = false;  // also its synchronization validation (implies validation)
   bool presentation = false;    // enable the window-system extensions (GLFW must be initialised)
+  // File the pipeline cache is loaded from and saved to ("" = no cache). A file written for
+  // another device or driver, or damaged, is ignored (the cache starts empty).
+  std::string pipelineCachePath;
 };
+
+// The per-user default for pipelineCachePath: $VANTAGE_PIPELINE_CACHE, else
+// $XDG_CACHE_HOME/vantage/pipelines.bin, else ~/.cache/vantage/pipelines.bin ("" if none).
+std::string defaultPipelineCachePath();
 
 struct DeviceInfo {
   std::string name;
@@ -50,6 +57,8 @@ class Context {
   std::uint32_t queueFamily() const { return queueFamily_; }
   const DeviceInfo& info() const { return info_; }
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
+  // Every pipeline is created through this cache (VK_NULL_HANDLE without a cache path).
+  VkPipelineCache pipelineCache() const { return pipelineCache_; }
 
   // Memory type index with all `required` property bits among `typeBits`; kNoMemoryType if none.
   static constexpr std::uint32_t kNoMemoryType = ~0u;
@@ -87,6 +96,11 @@ class Context {
   DeviceInfo info_;
   VkPhysicalDeviceLimits limits_{};
   VkPhysicalDeviceMemoryProperties memory_{};
+  void loadPipelineCache(const std::string& path);
+  void savePipelineCache() const;
+
+  VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
+  std::string pipelineCachePath_;
   VkCommandPool oneShotPool_ = VK_NULL_HANDLE;
   VkFence oneShotFence_ = VK_NULL_HANDLE;
   std::atomic<std::uint32_t> validationMessages_{0};

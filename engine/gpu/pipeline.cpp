@@ -41,7 +41,7 @@ VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set
 }
 
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
-                                 std::span<const std::uint32_t> spirv) {
+                                 std::span<const std::uint32_t> spirv, VkPipelineCache cache) {
   VkShaderModule module = createShaderModule(device, spirv);
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -50,7 +50,7 @@ VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
   ci.stage.pName = "main";
   ci.layout = layout;
   VkPipeline pipeline;
-  VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline));
+  VK_CHECK(vkCreateComputePipelines(device, cache, 1, &ci, nullptr, &pipeline));
   vkDestroyShaderModule(device, module, nullptr);
   return pipeline;
 }
@@ -120,7 +120,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   ci.pDynamicState = &dynamic;
   ci.layout = desc.layout;
   VkPipeline pipeline;
-  VK_CHECK(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline));
+  VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &ci, nullptr, &pipeline));
   vkDestroyShaderModule(device, vs, nullptr);
   vkDestroyShaderModule(device, fs, nullptr);
   return pipeline;

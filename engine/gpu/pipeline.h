@@ -22,7 +22,8 @@ VkDescriptorSetLayout createSetLayout(VkDevice device, std::initializer_list<Bin
 VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set,
                                       std::uint32_t pushBytes, VkShaderStageFlags pushStages);
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
-                                 std::span<const std::uint32_t> spirv);
+                                 std::span<const std::uint32_t> spirv,
+                                 VkPipelineCache cache = VK_NULL_HANDLE);
 
 struct GraphicsPipelineDesc {
   std::span<const std::uint32_t> vertex;
@@ -32,6 +33,7 @@ struct GraphicsPipelineDesc {
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
   const VkSpecializationInfo* vertexSpecialization = nullptr;
+  VkPipelineCache cache = VK_NULL_HANDLE;
 };
 // Triangle lists, dynamic viewport/scissor, depth test LESS with writes, dynamic rendering.
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);

@@ -22,7 +22,7 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
   p.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs},
                                            {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs}});
   p.layout = gpu::createPipelineLayout(dev, p.setLayout, sizeof(std::uint32_t), kCs);
-  p.pipeline = gpu::createComputePipeline(dev, p.layout, shaders::copy_comp);
+  p.pipeline = gpu::createComputePipeline(dev, p.layout, shaders::copy_comp, ctx.pipelineCache());
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 1;

@@ -121,7 +121,7 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
       dev, {{0, kSsbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
             {5, kSsbo, kCs}});
   skin_.layout = gpu::createPipelineLayout(dev, skin_.setLayout, sizeof(gpu::SkinPush), kCs);
-  skin_.pipeline = gpu::createComputePipeline(dev, skin_.layout, shaders::skin_comp);
+  skin_.pipeline = gpu::createComputePipeline(dev, skin_.layout, shaders::skin_comp, ctx_.pipelineCache());
 
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
   constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -139,6 +139,7 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
   desc.layout = draw_.layout;
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
+  desc.cache = ctx_.pipelineCache();
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 }
 

@@ -209,7 +209,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
     p.device = dev;
     p.setLayout = gpu::createSetLayout(dev, bindings);
     p.layout = gpu::createPipelineLayout(dev, p.setLayout, push, kCs);
-    p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv);
+    p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
   };
   compute(cull_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -235,6 +235,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.layout = draw_.layout;
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
+  desc.cache = ctx_.pipelineCache();
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
   const VkBool32 noSkin = VK_FALSE;
   const VkSpecializationMapEntry entry{0, 0, sizeof noSkin};

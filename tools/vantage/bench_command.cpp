@@ -245,6 +245,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   gpu::ContextOptions co;
   co.device = args->get("--device").value_or("");
   co.validation = args->has("--validation");
+  co.pipelineCachePath = gpu::defaultPipelineCachePath();
   auto ctx = gpu::Context::create(co);
   if (!ctx) return std::fprintf(stderr, "error: %s\n", ctx.error().message.c_str()), kExitBadInput;
   gpu::Context& gpu = **ctx;

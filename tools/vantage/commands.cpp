@@ -53,6 +53,7 @@ Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool present
   const char* env = std::getenv("VANTAGE_VALIDATION");
   options.validation = args.has("--validation") || (env && *env && std::string(env) != "0");
   options.presentation = presentation;
+  options.pipelineCachePath = gpu::defaultPipelineCachePath();
   auto ctx = gpu::Context::create(options);
   if (ctx) {
     const gpu::DeviceInfo& info = (*ctx)->info();
