@@ -17,7 +17,6 @@ layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outColor;
 
-#include "vantage/crowd_placement.glsl"
 
 void main() {
   const uvec2 entry = drawList[gl_InstanceIndex];
@@ -38,7 +37,7 @@ void main() {
     p += w * (m * vec4(v.position.xyz, 1.0)).xyz;
     n += w * (mat3(m) * v.normal.xyz);
   }
-  const mat4 placement = placementMatrix(inst);
+  const mat4 placement = inst.placement;
   const vec4 world = placement * vec4(p, 1.0);
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;

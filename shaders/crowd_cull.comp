@@ -31,7 +31,7 @@ void main() {
   if (index >= frame.counts.x) return;
   const InstanceGpu inst = instances[index];
   const CrowdArchetypeGpu arch = archetypes[inst.info.x];
-  const mat4 placement = placementMatrix(inst);
+  const mat4 placement = inst.placement;
 
   // Cull: the bound sphere against the six planes (conservative).
   const vec3 center = (placement * vec4(arch.bound.xyz, 1.0)).xyz;
@@ -48,7 +48,7 @@ void main() {
 
   const uint lod = chooseLod(projectedRadius(center, radius), state.info.z != 0u ? state.info.x : 0u,
                              arch.stencil.z);
-  LocalCamera cam = mapCamera(inst, arch, placement);
+  LocalCamera cam = mapCamera(inst, arch);
   const uint slot = atomicAdd(counters.visible.x, 1u);
   states[index].lookAtTime = vec4(cam.lookAt, cam.time);
   states[index].directionDistance = vec4(cam.direction, cam.distance);

@@ -162,11 +162,13 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     bucketTemplate_.push_back({l.indexCount, 0u, l.firstIndex, l.vertexOffset, b * capacity});
   }
   std::vector<gpu::InstanceGpu> instances;
-  for (const Instance& in : crowd.instances)
-    instances.push_back({glm::vec4(in.position, in.yaw),
+  for (const Instance& in : crowd.instances) {
+    const glm::mat4 placement = placementMatrix(in);
+    instances.push_back({placement, glm::inverse(placement),
                          glm::vec4(in.scale, in.phase, in.waveWidth, waveAzimuth(crowd, in.position)),
                          glm::uvec4(in.archetype, static_cast<std::uint32_t>(in.mapping), 0, 0),
                          glm::vec4(in.tint, 1.0f)});
+  }
   archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage);
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
   stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);

@@ -1,6 +1,5 @@
 // Placement, LOD choice and path mapping for crowd passes (crowd/reference.cpp on the CPU).
 // Needs: frame (CrowdFrameGpu), pathKeys[].
-#include "vantage/crowd_placement.glsl"
 
 struct LocalCamera {
   vec3 lookAt;
@@ -86,7 +85,7 @@ float wrapPi(float a) {
   return a - 3.14159265359;
 }
 
-LocalCamera mapCamera(InstanceGpu inst, CrowdArchetypeGpu arch, mat4 placement) {
+LocalCamera mapCamera(InstanceGpu inst, CrowdArchetypeGpu arch) {
   if (inst.info.y == VANTAGE_MAPPING_WAVE) {
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
@@ -95,7 +94,7 @@ LocalCamera mapCamera(InstanceGpu inst, CrowdArchetypeGpu arch, mat4 placement) 
     const float t = arch.params.y + s * (arch.params.z - arch.params.y);
     return evaluatePath(arch.offsets2.z, arch.offsets2.w, t);
   }
-  const vec3 p = (inverse(placement) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
+  const vec3 p = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;
   const float d = length(offset);
   return LocalCamera(arch.defaultLookAt.xyz, d > 1e-6 ? offset / d : arch.fallbackDirection.xyz, d,

@@ -164,13 +164,16 @@ struct PathKeyGpu {
 };
 VANTAGE_CHECK_LAYOUT(PathKeyGpu, 64);
 
+// Placement and its inverse are computed once on the CPU (crowd/crowd.cpp placementMatrix):
+// no trigonometry per vertex, and the rigid mapping uses bit-identical matrices on both sides.
 struct InstanceGpu {
-  vec4 positionYaw;  // xyz position, w yaw (radians)
+  mat4 placement;    // g_r: character space -> world
+  mat4 inverse;      // world -> character space
   vec4 shape;        // x scale, y phase, z wave width, w azimuth around the wave centre
   uvec4 info;        // x archetype, y mapping kind
   vec4 tint;         // rgb
 };
-VANTAGE_CHECK_LAYOUT(InstanceGpu, 64);
+VANTAGE_CHECK_LAYOUT(InstanceGpu, 176);
 
 // Persistent per instance across frames: a culled character keeps its local camera.
 struct InstanceStateGpu {
