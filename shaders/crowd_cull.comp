@@ -20,6 +20,8 @@ layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu sten
 layout(std430, set = 0, binding = 9) buffer Buckets { DrawCommandGpu buckets[]; };
 layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
+layout(std430, set = 0, binding = 12) readonly buffer BucketInfo { CrowdBucketGpu bucketInfo[]; };
+layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slots[]; };
 
 layout(push_constant) uniform Push { CrowdCullPush push; };
 
@@ -60,6 +62,15 @@ void main() {
   stencils[slot] = s;
 
   const uint bucket = inst.info.x * VANTAGE_MAX_LODS + lod;
+  // Compute skinning: room for this character's vertices (none left: it is not drawn).
+  uint first = VANTAGE_NONE;
+  const uint count = bucketInfo[bucket].mesh.y;
+  if (push.skinnedCapacity != 0u) {
+    first = atomicAdd(counters.visible.y, count);
+    if (first + count > push.skinnedCapacity) first = VANTAGE_NONE;
+  }
+  slots[slot].info = uvec4(index, bucket, first, count);
+  if (push.skinnedCapacity != 0u && first == VANTAGE_NONE) return;
   const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);
   drawList[bucket * push.bucketCapacity + k] = uvec2(index, slot);
 }

@@ -19,4 +19,5 @@ void main() {
   counters.drawCount = uvec4(n, 0u, 0u, 0u);
   const uint groups = (counters.visible.x + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
+  counters.dispatchSkin = uvec4(counters.visible.x, 1u, 1u, 0u);
 }

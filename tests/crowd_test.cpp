@@ -262,15 +262,73 @@ TEST_F(GpuCrowd, RendersVisibleCharactersAndNothingWhenAllCulled) {
   EXPECT_EQ(covered, 0u);
 }
 
+// "Skin once": the compute pass's world-space vertices equal the CPU reference (evaluate the
+// character, skin its level's vertices, place them) for every visible character.
+TEST_F(GpuCrowd, ComputeSkinningMatchesCpuReference) {
+  const Crowd crowd = randomCrowd(600, 23);
+  render::CrowdRenderOptions options;
+  options.skinning = render::CrowdSkinning::kCompute;
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
+  GlobalCamera cam;
+  cam.position = {0.0f, 15.0f, 70.0f};
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  std::vector<std::uint8_t> px;
+  const auto rb = frame(renderer, cam, {}, &px);
+  ASSERT_GT(rb.counters.visible.x, 50u);
+  ASSERT_LE(rb.counters.visible.y, renderer.skinnedCapacity());
+  float worst = 0.0f;
+  for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+    const gpu::CrowdSlotGpu& s = rb.slots[slot];
+    const Instance& in = crowd.instances[s.info.x];
+    const Archetype& a = crowd.archetypes[in.archetype];
+    const std::uint32_t lod = s.info.y % VANTAGE_MAX_LODS;
+    const gpu::InstanceStateGpu& st = rb.states[s.info.x];
+    const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance),
+                           st.directionDistance.w, st.lookAtTime.w};
+    Evaluation eval;
+    prepareEvaluation(*a.character, eval);
+    evaluate(*a.character, *a.viewSpace, local, a.stencil, eval);
+    std::vector<SkinnedVertex> cpu(a.character->vertices.size());
+    skinVertices(*a.character, eval.pose, eval.palette, cpu);
+    // The level's vertices in first-use order of its indices, as the renderer lays them out.
+    std::vector<bool> seen(cpu.size(), false);
+    std::uint32_t v = 0;
+    const glm::mat4 place = placementMatrix(in);
+    for (const Primitive& prim : a.character->primitives) {
+      if (prim.lod != lod) continue;
+      for (std::uint32_t i = prim.firstIndex; i < prim.firstIndex + prim.indexCount; ++i) {
+        const std::uint32_t src = a.character->indices[i];
+        if (seen[src]) continue;
+        seen[src] = true;
+        const glm::vec3 expected = glm::vec3(place * glm::vec4(cpu[src].position, 1.0f));
+        const glm::vec3 got(rb.skinned[s.info.z + v].position);
+        worst = std::max(worst, glm::length(got - expected) / std::max(1.0f, glm::length(expected)));
+        ++v;
+      }
+    }
+    EXPECT_EQ(v, s.info.w);
+  }
+  EXPECT_LE(worst, 1e-4f);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
+  EXPECT_GT(covered, 200u);
+}
+
 class GpuCrowdSync : public GpuCrowd {
  protected:
   bool syncValidation() const override { return true; }
 };
 
-TEST_F(GpuCrowdSync, FramesInFlightHaveNoHazards) {
+class GpuCrowdSyncModes : public GpuCrowdSync,
+                          public ::testing::WithParamInterface<render::CrowdSkinning> {};
+
+TEST_P(GpuCrowdSyncModes, FramesInFlightHaveNoHazards) {
   const Crowd crowd = randomCrowd(500, 4);
   gpu::FrameRing frames(*ctx_);
-  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, frames.size());
+  render::CrowdRenderOptions options;
+  options.skinning = GetParam();
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat,
+                                 frames.size(), options);
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < frames.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, VkExtent2D{96, 64}));
@@ -289,6 +347,13 @@ TEST_F(GpuCrowdSync, FramesInFlightHaveNoHazards) {
   }
   frames.waitAll();
 }
+
+INSTANTIATE_TEST_SUITE_P(Skinning, GpuCrowdSyncModes,
+                         ::testing::Values(render::CrowdSkinning::kVertexShader,
+                                           render::CrowdSkinning::kCompute),
+                         [](const auto& p) {
+                           return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
+                         });
 
 }  // namespace
 }  // namespace vantage

@@ -37,8 +37,7 @@ struct StaticData {
   std::vector<gpu::CrowdVertexGpu> vertices;
   std::vector<std::uint32_t> indices;
   struct Lod {
-    std::uint32_t firstIndex = 0, indexCount = 0;
-    std::int32_t vertexOffset = 0;
+    std::uint32_t firstVertex = 0, vertexCount = 0, firstIndex = 0, indexCount = 0;
   };
   std::vector<Lod> lods;  // archetype * VANTAGE_MAX_LODS + lod
 };
@@ -82,6 +81,18 @@ void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) 
   g.fallbackDirection = glm::vec4(vs.keyViews()[0].direction, 0.0f);
 }
 
+gpu::CrowdVertexGpu crowdVertex(const Character& c, const Primitive& prim, std::uint32_t v) {
+  const Vertex& in = c.vertices[v];
+  gpu::CrowdVertexGpu out;
+  out.position = glm::vec4(in.position, 1.0f);
+  out.normal = glm::vec4(in.normal, 0.0f);
+  out.weights = in.weights;
+  out.joints = glm::uvec4(in.joints.x | (std::uint32_t{in.joints.y} << 16),
+                          in.joints.z | (std::uint32_t{in.joints.w} << 16),
+                          packColor(c.materials[prim.material].baseColorFactor), 0u);
+  return out;
+}
+
 void addCharacter(const Character& c, StaticData& d, gpu::CrowdArchetypeGpu& g) {
   g.counts.y = std::uint32_t(c.nodes.size());
   g.counts.z = std::uint32_t(c.palette.size());
@@ -89,30 +100,27 @@ void addCharacter(const Character& c, StaticData& d, gpu::CrowdArchetypeGpu& g) 
   g.offsets2.y = std::uint32_t(d.entries.size());
   for (const Node& n : c.nodes) d.parents.push_back(n.parent == kNoIndex ? VANTAGE_NONE : n.parent);
   for (const PaletteEntry& e : c.palette) d.entries.push_back({e.inverseBind, glm::uvec4(e.node, 0, 0, 0)});
-  const std::int32_t base = std::int32_t(d.vertices.size());
-  for (const Primitive& prim : c.primitives) {
-    const std::uint32_t color = packColor(c.materials[prim.material].baseColorFactor);
-    for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v) {
-      const Vertex& in = c.vertices[v];
-      gpu::CrowdVertexGpu out;
-      out.position = glm::vec4(in.position, 1.0f);
-      out.normal = glm::vec4(in.normal, 0.0f);
-      out.weights = in.weights;
-      out.joints = glm::uvec4(in.joints.x | (std::uint32_t{in.joints.y} << 16),
-                              in.joints.z | (std::uint32_t{in.joints.w} << 16), color, 0u);
-      d.vertices.push_back(out);
-    }
-  }
+  // Each level's vertices contiguous, its indices local to them: compute skinning walks a
+  // character's level as one range.
   const std::uint32_t lodCount = std::min<std::uint32_t>(c.lodCount, VANTAGE_MAX_LODS);
   g.stencil.z = lodCount;
   for (std::uint32_t lod = 0; lod < VANTAGE_MAX_LODS; ++lod) {
     StaticData::Lod range;
+    range.firstVertex = std::uint32_t(d.vertices.size());
     range.firstIndex = std::uint32_t(d.indices.size());
-    range.vertexOffset = base;
-    for (const Primitive& prim : c.primitives)
-      if (prim.lod == lod && lod < lodCount)
-        d.indices.insert(d.indices.end(), c.indices.begin() + prim.firstIndex,
-                         c.indices.begin() + prim.firstIndex + prim.indexCount);
+    std::vector<std::uint32_t> local(c.vertices.size(), kNoIndex);
+    for (const Primitive& prim : c.primitives) {
+      if (prim.lod != lod || lod >= lodCount) continue;
+      for (std::uint32_t i = prim.firstIndex; i < prim.firstIndex + prim.indexCount; ++i) {
+        const std::uint32_t v = c.indices[i];
+        if (local[v] == kNoIndex) {
+          local[v] = std::uint32_t(d.vertices.size()) - range.firstVertex;
+          d.vertices.push_back(crowdVertex(c, prim, v));
+        }
+        d.indices.push_back(local[v]);
+      }
+    }
+    range.vertexCount = std::uint32_t(d.vertices.size()) - range.firstVertex;
     range.indexCount = std::uint32_t(d.indices.size()) - range.firstIndex;
     d.lods.push_back(range);
   }
@@ -121,8 +129,9 @@ void addCharacter(const Character& c, StaticData& d, gpu::CrowdArchetypeGpu& g) 
 }  // namespace
 
 CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat colorFormat,
-                             VkFormat depthFormat, std::uint32_t framesInFlight)
-    : ctx_(ctx), crowd_(crowd) {
+                             VkFormat depthFormat, std::uint32_t framesInFlight,
+                             const CrowdRenderOptions& options)
+    : ctx_(ctx), crowd_(crowd), options_(options) {
   uploadStatic(crowd);
   createPipelines(colorFormat, depthFormat);
   createDescriptors(framesInFlight);
@@ -141,7 +150,7 @@ CrowdRenderer::~CrowdRenderer() {
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   vkDestroyPipeline(ctx_.device(), passThrough_, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_}) p->destroy();
+  for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_}) p->destroy();
 }
 
 void CrowdRenderer::uploadStatic(const Crowd& crowd) {
@@ -157,10 +166,21 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   instanceCount_ = std::uint32_t(crowd.instances.size());
   bucketCount_ = std::uint32_t(crowd.archetypes.size()) * VANTAGE_MAX_LODS;
   const std::uint32_t capacity = std::max(instanceCount_, 1u);
+  const bool compute = options_.skinning == CrowdSkinning::kCompute;
+  std::vector<gpu::CrowdBucketGpu> bucketInfo;
   for (std::uint32_t b = 0; b < bucketCount_; ++b) {
     const StaticData::Lod& l = d.lods[b];
-    bucketTemplate_.push_back({l.indexCount, 0u, l.firstIndex, l.vertexOffset, b * capacity});
+    // Vertex-shader skinning pulls source vertices (absolute index); the compute path's draw
+    // reads each character's skinned copy (index local to the level).
+    bucketTemplate_.push_back({l.indexCount, 0u, l.firstIndex,
+                               compute ? 0 : std::int32_t(l.firstVertex), b * capacity});
+    bucketInfo.push_back({glm::uvec4(l.firstVertex, l.vertexCount, 0, 0)});
+    lodMeshes_.push_back({l.firstVertex, l.vertexCount, l.firstIndex, l.indexCount});
   }
+  bucketInfo_ = gpu::uploadBuffer<gpu::CrowdBucketGpu>(ctx_, bucketInfo, kStorage);
+  skinnedCapacity_ = !compute ? 0
+                     : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
+                                                   : std::clamp<std::uint32_t>(instanceCount_ * 48u, 65536u, 3000000u);
   std::vector<gpu::InstanceGpu> instances;
   for (const Instance& in : crowd.instances) {
     const glm::mat4 placement = placementMatrix(in);
@@ -195,6 +215,10 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                   MemoryDomain::kDevice);
   drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage,
                      MemoryDomain::kDevice);
+  slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
+                  kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+  skinned_ = Buffer(ctx_, std::max<VkDeviceSize>(skinnedCapacity_, 1) * sizeof(gpu::CrowdSkinnedGpu),
+                    kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -216,7 +240,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   compute(cull_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}, {11, kSsbo, kCs}},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}}, 0,
           shaders::crowd_finalize_comp);
@@ -225,6 +249,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}},
           0, shaders::crowd_blend_comp);
+  compute(skin_,
+          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}},
+          0, shaders::crowd_skin_comp);
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
   constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
   draw_.device = dev;
@@ -244,6 +272,15 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   const VkSpecializationInfo spec{1, &entry, sizeof noSkin, &noSkin};
   desc.vertexSpecialization = &spec;
   passThrough_ = gpu::createGraphicsPipeline(dev, desc);
+
+  drawSkinned_.device = dev;
+  drawSkinned_.setLayout = gpu::createSetLayout(
+      dev, {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}});
+  drawSkinned_.layout = gpu::createPipelineLayout(dev, drawSkinned_.setLayout, 0, 0);
+  desc.vertex = shaders::crowd_skinned_vert;
+  desc.vertexSpecialization = nullptr;
+  desc.layout = drawSkinned_.layout;
+  drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 }
 
 namespace {
@@ -278,10 +315,10 @@ struct SetWriter {
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
   // Four pipelines per slot, plus the naive baseline's draw set (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 34 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 5 * framesInFlight}};
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 48 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 7 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 5 * framesInFlight;
+  pci.maxSets = 7 * framesInFlight;
   pci.poolSizeCount = 2;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
@@ -289,24 +326,28 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
     const VkDescriptorSetLayout layouts[] = {cull_.setLayout, finalize_.setLayout,
-                                             blend_.setLayout, draw_.setLayout};
-    VkDescriptorSet sets[4];
+                                             blend_.setLayout, draw_.setLayout,
+                                             skin_.setLayout, drawSkinned_.setLayout};
+    VkDescriptorSet sets[6];
     VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     ai.descriptorPool = pool_;
-    ai.descriptorSetCount = 4;
+    ai.descriptorSetCount = 6;
     ai.pSetLayouts = layouts;
     VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets));
-    sets_.push_back({sets[0], sets[1], sets[2], sets[3]});
+    sets_.push_back({sets[0], sets[1], sets[2], sets[3], sets[4], sets[5]});
     const Buffer& frame = frames_.back();
     SetWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
-        .ssbo(drawList_).ssbo(counters_).write(dev);
+        .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
     SetWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).write(dev);
     SetWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
         .ssbo(palettes_).write(dev);
     SetWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
         .write(dev);
+    SetWriter{sets[4]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
+        .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
+    SetWriter{sets[5]}.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_).write(dev);
   }
 }
 
@@ -369,7 +410,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
-  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), 0, 0, 0};
+  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_, 0, 0};
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
   stamp(cb, timestamps_, 5 * slot + 1);
@@ -391,6 +432,14 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.layout, 0, 1, &s.blend, 0, nullptr);
   vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchBlend));
+  if (options_.skinning == CrowdSkinning::kCompute) {
+    // Palettes from the blend feed compute skinning.
+    gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.pipeline);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.layout, 0, 1, &s.skin, 0, nullptr);
+    vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchSkin));
+  }
   stamp(cb, timestamps_, 5 * slot + 3);
   // Palettes, draw lists and the compacted records feed the draw; everything may be copied out.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
@@ -401,9 +450,15 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 }
 
 void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, skinned ? draw_.pipeline : passThrough_);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &sets_[slot].draw,
-                          0, nullptr);
+  if (options_.skinning == CrowdSkinning::kCompute) {  // vertices are skinned already
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, drawSkinned_.pipeline);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, drawSkinned_.layout, 0, 1,
+                            &sets_[slot].drawSkinned, 0, nullptr);
+  } else {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, skinned ? draw_.pipeline : passThrough_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &sets_[slot].draw,
+                            0, nullptr);
+  }
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   // One record per non-empty (archetype, LOD): lavapipe replays records on the CPU, so few and
   // large ones.
@@ -435,7 +490,8 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   std::uint64_t total = 0;
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
-                          &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_})
+                          &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
+                          &slots_, &skinned_, &bucketInfo_})
     total += b->size();
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})
     for (const Buffer& b : *list) total += b.size();
@@ -484,8 +540,8 @@ std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
     std::memcpy(palettes + std::size_t{visible} * paletteStride_, e.palette.data(),
                 e.palette.size() * sizeof(glm::mat4));
     list[visible] = glm::uvec2(i, visible);
-    const gpu::DrawCommandGpu& lod0 = bucketTemplate_[in.archetype * VANTAGE_MAX_LODS];
-    vkCmdDrawIndexed(cb, lod0.indexCount, 1, lod0.firstIndex, lod0.vertexOffset, visible);
+    const LodMesh& lod0 = lodMeshes_[in.archetype * VANTAGE_MAX_LODS];
+    vkCmdDrawIndexed(cb, lod0.indexCount, 1, lod0.firstIndex, std::int32_t(lod0.firstVertex), visible);
     ++visible;
   }
   return visible;
@@ -514,6 +570,11 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
     copy(stencils_, r.stencils.size() * sizeof(gpu::StencilGpu), r.stencils.data());
     copy(palettes_, r.palettes.size() * sizeof(glm::mat4), r.palettes.data());
   }
+  r.slots.resize(visible);
+  if (visible) copy(slots_, r.slots.size() * sizeof(gpu::CrowdSlotGpu), r.slots.data());
+  r.skinned.resize(std::min(r.counters.visible.y, skinnedCapacity_));
+  if (!r.skinned.empty())
+    copy(skinned_, r.skinned.size() * sizeof(gpu::CrowdSkinnedGpu), r.skinned.data());
   r.draws.resize(std::min(r.counters.drawCount.x, bucketCount_));
   if (!r.draws.empty()) copy(draws_, r.draws.size() * sizeof(gpu::DrawCommandGpu), r.draws.data());
   return r;

@@ -27,6 +27,18 @@
 
 namespace vantage::render {
 
+// Where crowd vertices are skinned. Measured on lavapipe in the same runs (docs/PERFORMANCE.md):
+// compute ("skin once") wins at 1,000 characters, the vertex shader at 10,000 and beyond, where
+// the extra pass costs more than the cheaper draw saves. The vertex shader is the default.
+enum class CrowdSkinning { kVertexShader, kCompute };
+
+struct CrowdRenderOptions {
+  CrowdSkinning skinning = CrowdSkinning::kVertexShader;
+  // Compute skinning's output, in vertices (32 bytes each); 0 = instances * 48, within
+  // [65,536, 3,000,000]. Characters beyond it are not drawn (Readback::counters.visible.y tells).
+  std::uint32_t maxSkinnedVertices = 0;
+};
+
 struct CrowdFrameSettings {
   bool cull = true;  // off: every instance is visible (tests of the evaluation passes)
   LodThresholds lod;
@@ -37,7 +49,7 @@ class CrowdRenderer {
  public:
   // `crowd` must outlive the renderer.
   CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat colorFormat, VkFormat depthFormat,
-                std::uint32_t framesInFlight);
+                std::uint32_t framesInFlight, const CrowdRenderOptions& options = {});
   ~CrowdRenderer();
   CrowdRenderer(const CrowdRenderer&) = delete;
   CrowdRenderer& operator=(const CrowdRenderer&) = delete;
@@ -45,6 +57,8 @@ class CrowdRenderer {
   std::uint32_t instanceCount() const { return instanceCount_; }
   std::uint32_t bucketCount() const { return bucketCount_; }
   std::uint32_t paletteStride() const { return paletteStride_; }
+  CrowdSkinning skinning() const { return options_.skinning; }
+  std::uint32_t skinnedCapacity() const { return skinnedCapacity_; }
 
   // Writes slot's frame constants. The slot's previous submission must have retired.
   void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
@@ -53,7 +67,8 @@ class CrowdRenderer {
   void recordCompute(VkCommandBuffer cb, std::uint32_t slot);
   // Records the draw (inside dynamic rendering with the formats given at construction).
   // `skinned` false draws the same records with a pass-through vertex shader: the raster
-  // ceiling that `vantage bench` compares against.
+  // ceiling that `vantage bench` compares against (with compute skinning the draw already is
+  // pass-through).
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned = true);
 
   // What the last frame computed, for tests and tools (submits copies and waits).
@@ -63,6 +78,8 @@ class CrowdRenderer {
     std::vector<gpu::StencilGpu> stencils;       // per visible slot
     std::vector<glm::mat4> palettes;             // per visible slot * paletteStride()
     std::vector<gpu::DrawCommandGpu> draws;      // the compacted records (counters.drawCount.x)
+    std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
+    std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
   };
   Readback readBack();
 
@@ -89,13 +106,20 @@ class CrowdRenderer {
 
   gpu::Context& ctx_;
   const Crowd& crowd_;  // must outlive the renderer
+  CrowdRenderOptions options_;
+  std::uint32_t skinnedCapacity_ = 0;
+  struct LodMesh {
+    std::uint32_t firstVertex, vertexCount, firstIndex, indexCount;
+  };
+  std::vector<LodMesh> lodMeshes_;  // per bucket
   std::uint32_t instanceCount_ = 0, bucketCount_ = 0, paletteStride_ = 1;
   std::vector<gpu::DrawCommandGpu> bucketTemplate_;
   // Static.
   gpu::Buffer archetypes_, keyViews_, stations_, hull_, pathKeys_, poses_, parents_, entries_,
       vertices_, indices_, instances_;
   // Written by the GPU.
-  gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_;
+  gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
+      skinned_, bucketInfo_;
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
   std::vector<VkDescriptorSet> naiveSets_;
@@ -103,11 +127,11 @@ class CrowdRenderer {
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;
-  gpu::PipelineSet cull_, finalize_, blend_, draw_;
+  gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_;
   VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
-    VkDescriptorSet cull, finalize, blend, draw;
+    VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned;
   };
   std::vector<Sets> sets_;
 };

@@ -44,6 +44,7 @@ struct BenchResult {
   std::uint32_t visible = 0;
   std::uint64_t triangles = 0;
   double memoryMb = 0, naiveMs = 0, ceilingMs = 0, blendGBps = 0, copyGBps = 0;
+  double otherSkinningMs = 0;  // median frame with the other skinning mode, same scene
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -123,7 +124,8 @@ std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Recor
 }
 
 BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::uint32_t count,
-                     const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart) {
+                     const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart,
+                     render::CrowdSkinning skinning, bool full) {
   BenchResult r;
   r.characters = count;
   Crowd crowd;
@@ -133,7 +135,10 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
   fillStadiumGrid(crowd, grid);
   const VkExtent2D extent{o.size.width, o.size.height};
   gpu::FrameRing ring(gpu);
-  render::CrowdRenderer renderer(gpu, crowd, render::kOffscreenColorFormat, render::kDepthFormat, ring.size());
+  render::CrowdRenderOptions ro;
+  ro.skinning = skinning;
+  render::CrowdRenderer renderer(gpu, crowd, render::kOffscreenColorFormat, render::kDepthFormat,
+                                 ring.size(), ro);
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
@@ -170,6 +175,10 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
   }
   const auto rb = renderer.readBack();
   r.visible = rb.counters.visible.x;
+  if (skinning == render::CrowdSkinning::kCompute && rb.counters.visible.y > renderer.skinnedCapacity())
+    VANTAGE_WARN("%u characters: compute skinning output full (%u of %u vertices wanted): some "
+                 "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
+  if (!full) return r;
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
   if (!o.png.empty() && count == o.counts.back()) {
@@ -257,7 +266,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   double startupMs = 0.0;
   for (std::uint32_t count : options->counts) {
     results.push_back(benchOne(gpu, archetypes, count, *options, results.empty() ? &startupMs : nullptr,
-                               processStart));
+                               processStart, render::CrowdRenderOptions{}.skinning, true));
+    results.back().otherSkinningMs =
+        benchOne(gpu, archetypes, count, *options, nullptr, processStart,
+                 render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
     VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, "
                  "cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, %.1f MB, naive %.1f ms",
@@ -278,6 +290,8 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["p95_frame_ms"] = r.p95Ms;
     j["gpu_ms"] = {{"cull", r.passes.cull}, {"finalize", r.passes.finalize},
                    {"blend", r.passes.blend}, {"draw", r.passes.draw}};
+    j["skinning"] = "vertex_shader";
+    j["compute_skinning_frame_ms"] = r.otherSkinningMs;  // "skin once", same scene and frames
     j["visible"] = r.visible;
     j["triangles"] = r.triangles;
     j["gpu_memory_mb"] = r.memoryMb;

@@ -203,11 +203,12 @@ VANTAGE_CHECK_LAYOUT(DrawCommandGpu, 20);
 
 // Counters reset every frame.
 struct CrowdCountersGpu {
-  uvec4 visible;         // x visible characters (= palette slots used)
+  uvec4 visible;         // x visible characters (= palette slots used), y skinned vertices used
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
   uvec4 drawCount;       // x non-empty draw buckets (the count for vkCmdDrawIndexedIndirectCount)
+  uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character
 };
-VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 48);
+VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 64);
 
 struct CrowdFrameGpu {
   mat4 viewProj;
@@ -234,9 +235,29 @@ struct CrowdVertexGpu {
 };
 VANTAGE_CHECK_LAYOUT(CrowdVertexGpu, 64);
 
+// Per draw bucket (archetype, LOD): where its mesh's vertices lie. Each level's vertices are
+// contiguous and its indices local to them, so compute skinning can walk a character's level.
+struct CrowdBucketGpu {
+  uvec4 mesh;  // x first vertex, y vertex count
+};
+VANTAGE_CHECK_LAYOUT(CrowdBucketGpu, 16);
+
+// Per visible character (palette slot), written by culling: what compute skinning does.
+struct CrowdSlotGpu {
+  uvec4 info;  // x instance, y bucket, z first skinned vertex (VANTAGE_NONE: no room), w count
+};
+VANTAGE_CHECK_LAYOUT(CrowdSlotGpu, 16);
+
+// A vertex skinned and placed in world space by crowd_skin.comp ("skin once").
+struct CrowdSkinnedGpu {
+  vec4 position;  // xyz world, w = uintBitsToFloat(packed RGBA8 colour, tint applied)
+  vec4 normal;    // xyz world
+};
+VANTAGE_CHECK_LAYOUT(CrowdSkinnedGpu, 32);
+
 struct CrowdCullPush {
   uint bucketCapacity;  // draw-list entries reserved per bucket (= instance count)
-  uint pad0;
+  uint skinnedCapacity; // vertices in the compute-skinning output (0: vertex-shader skinning)
   uint pad1;
   uint pad2;
 };
