@@ -76,6 +76,13 @@ class GpuCrowd : public test::GpuTest {
   }
 };
 
+// Pixels that are not the pure-blue clear colour of frame().
+std::size_t coveredPixels(const std::vector<std::uint8_t>& px) {
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
+  return covered;
+}
+
 float relativeError(const glm::mat4& gpu, const glm::mat4& cpu) {
   float worst = 0.0f;
   for (int c = 0; c < 4; ++c)
@@ -249,17 +256,13 @@ TEST_F(GpuCrowd, RendersVisibleCharactersAndNothingWhenAllCulled) {
   std::vector<std::uint8_t> px;
   const auto rb = frame(renderer, cam, {}, &px);
   EXPECT_GT(rb.counters.visible.x, 20u);
-  std::size_t covered = 0;
-  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
-  EXPECT_GT(covered, 200u);
+  EXPECT_GT(coveredPixels(px), 200u);
   cam.position = {0.0f, 25.0f, 300.0f};
   cam.lookAt = {0.0f, 25.0f, 400.0f};  // looking away
   const auto none = frame(renderer, cam, {}, &px);
   EXPECT_EQ(none.counters.visible.x, 0u);
   EXPECT_EQ(none.counters.drawCount.x, 0u);
-  covered = 0;
-  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
-  EXPECT_EQ(covered, 0u);
+  EXPECT_EQ(coveredPixels(px), 0u);
 }
 
 // "Skin once": the compute pass's world-space vertices equal the CPU reference (evaluate the
@@ -309,9 +312,7 @@ TEST_F(GpuCrowd, ComputeSkinningMatchesCpuReference) {
     EXPECT_EQ(v, s.info.w);
   }
   EXPECT_LE(worst, 1e-4f);
-  std::size_t covered = 0;
-  for (std::size_t i = 0; i < px.size(); i += 4) covered += !(px[i] == 0 && px[i + 1] == 0 && px[i + 2] == 255);
-  EXPECT_GT(covered, 200u);
+  EXPECT_GT(coveredPixels(px), 200u);
 }
 
 class GpuCrowdSync : public GpuCrowd {
