@@ -17,6 +17,7 @@ layout(std430, set = 0, binding = 7) readonly buffer Stencils { StencilGpu stenc
 layout(std430, set = 0, binding = 8) readonly buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 9) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 10) writeonly buffer Palettes { mat4 palettes[]; };
+layout(std430, set = 0, binding = 11) readonly buffer Slots { CrowdSlotGpu slots[]; };
 
 mat4 toMatrix(vec4 q, vec3 t, vec3 s) {
   const float x = q.x, y = q.y, z = q.z, w = q.w;
@@ -30,6 +31,7 @@ mat4 toMatrix(vec4 q, vec3 t, vec3 s) {
 void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
+  if (slots[slot].info.y % VANTAGE_MAX_LODS == frame.options.x) return;  // impostor: no palette
   const StencilGpu s = stencils[slot];
   const CrowdArchetypeGpu arch = archetypes[instances[s.header.y].info.x];
   const uint nodes = arch.counts.y;

@@ -65,12 +65,13 @@ void main() {
   // Compute skinning: room for this character's vertices (none left: it is not drawn).
   uint first = VANTAGE_NONE;
   const uint count = bucketInfo[bucket].mesh.y;
-  if (push.skinnedCapacity != 0u) {
+  const bool impostor = lod == frame.options.x;
+  if (push.skinnedCapacity != 0u && !impostor) {
     first = atomicAdd(counters.visible.y, count);
     if (first + count > push.skinnedCapacity) first = VANTAGE_NONE;
   }
   slots[slot].info = uvec4(index, bucket, first, count);
-  if (push.skinnedCapacity != 0u && first == VANTAGE_NONE) return;
+  if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
   const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);
   drawList[bucket * push.bucketCapacity + k] = uvec2(index, slot);
 }

@@ -11,12 +11,22 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Buckets { DrawCommandGpu buckets[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Draws { DrawCommandGpu draws[]; };
 layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters; };
+layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawArraysCommandGpu impostorDraws[]; };
 
 void main() {
-  uint n = 0u;
-  for (uint b = 0u; b < frame.counts.y; ++b)
-    if (buckets[b].instanceCount > 0u) draws[n++] = buckets[b];
-  counters.drawCount = uvec4(n, 0u, 0u, 0u);
+  uint n = 0u, m = 0u;
+  for (uint b = 0u; b < frame.counts.y; ++b) {
+    if (buckets[b].instanceCount == 0u) continue;
+    if (b % VANTAGE_MAX_LODS == frame.options.x) {
+      // One non-instanced draw of 6 vertices per character: lavapipe pays per instance, so the
+      // far crowd is a single instance. firstVertex / 6 is the bucket's first draw-list entry.
+      const uint count = buckets[b].instanceCount;
+      impostorDraws[m++] = DrawArraysCommandGpu(6u * count, 1u, 6u * buckets[b].firstInstance, 0u);
+    } else {
+      draws[n++] = buckets[b];
+    }
+  }
+  counters.drawCount = uvec4(n, m, 0u, 0u);
   const uint groups = (counters.visible.x + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
   counters.dispatchSkin = uvec4(counters.visible.x, 1u, 1u, 0u);

@@ -93,7 +93,9 @@ float relativeError(const glm::mat4& gpu, const glm::mat4& cpu) {
 
 TEST_F(GpuCrowd, MappingStencilsAndPalettesMatchCpuReferenceForTenThousandCharacters) {
   const Crowd crowd = randomCrowd(10000, 17);
-  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  render::CrowdRenderOptions options;
+  options.impostors = false;  // impostor characters need no palette; here every one is checked
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
   render::CrowdFrameSettings settings;
   settings.cull = false;  // every character is evaluated
   std::mt19937 rng(5);
@@ -186,7 +188,8 @@ TEST_P(GpuCulling, ConservativeAgainstTheFrustum) {
   EXPECT_EQ(cpu, GetParam().visible);
   EXPECT_EQ(rb.counters.visible.x, GetParam().visible ? 1u : 0u);
   EXPECT_EQ(rb.states[0].info.y != VANTAGE_NONE, GetParam().visible);
-  EXPECT_EQ(rb.counters.drawCount.x, GetParam().visible ? 1u : 0u);  // empty buckets are dropped
+  // Empty buckets are dropped: one record (mesh or impostor) when visible, none otherwise.
+  EXPECT_EQ(rb.counters.drawCount.x + rb.counters.drawCount.y, GetParam().visible ? 1u : 0u);
 }
 
 // Bound radius of the humanoid archetype is ~2.5: "outside" cases clear the planes by more.
@@ -261,7 +264,7 @@ TEST_F(GpuCrowd, RendersVisibleCharactersAndNothingWhenAllCulled) {
   cam.lookAt = {0.0f, 25.0f, 400.0f};  // looking away
   const auto none = frame(renderer, cam, {}, &px);
   EXPECT_EQ(none.counters.visible.x, 0u);
-  EXPECT_EQ(none.counters.drawCount.x, 0u);
+  EXPECT_EQ(none.counters.drawCount.x + none.counters.drawCount.y, 0u);
   EXPECT_EQ(coveredPixels(px), 0u);
 }
 
@@ -271,6 +274,7 @@ TEST_F(GpuCrowd, ComputeSkinningMatchesCpuReference) {
   const Crowd crowd = randomCrowd(600, 23);
   render::CrowdRenderOptions options;
   options.skinning = render::CrowdSkinning::kCompute;
+  options.impostors = false;  // every visible character is skinned
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
   GlobalCamera cam;
   cam.position = {0.0f, 15.0f, 70.0f};

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "gpu/check.h"
+#include "render/impostor_atlas.h"
 #include "vantage_shaders.h"
 #include "viewspace/evaluator.h"
 
@@ -147,10 +148,12 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 }
 
 CrowdRenderer::~CrowdRenderer() {
+  vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   vkDestroyPipeline(ctx_.device(), passThrough_, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_}) p->destroy();
+  for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_, &impostor_})
+    p->destroy();
 }
 
 void CrowdRenderer::uploadStatic(const Crowd& crowd) {
@@ -178,6 +181,16 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     lodMeshes_.push_back({l.firstVertex, l.vertexCount, l.firstIndex, l.indexCount});
   }
   bucketInfo_ = gpu::uploadBuffer<gpu::CrowdBucketGpu>(ctx_, bucketInfo, kStorage);
+  if (options_.impostors) {
+    atlas_ = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx_, crowd));
+    impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
+    VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
+    sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &atlasSampler_));
+  } else {
+    impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
+  }
   skinnedCapacity_ = !compute ? 0
                      : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
                                                    : std::clamp<std::uint32_t>(instanceCount_ * 48u, 65536u, 3000000u);
@@ -213,6 +226,9 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   draws_ = Buffer(ctx_, recordBytes,
                   kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                   MemoryDomain::kDevice);
+  impostorDraws_ = Buffer(ctx_, recordBytes,
+                          kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                          MemoryDomain::kDevice);
   drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage,
                      MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
@@ -242,12 +258,12 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
-  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}}, 0,
-          shaders::crowd_finalize_comp);
+  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}},
+          0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}},
           0, shaders::crowd_blend_comp);
   compute(skin_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -281,6 +297,17 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.vertexSpecialization = nullptr;
   desc.layout = drawSkinned_.layout;
   drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+
+  impostor_.device = dev;
+  impostor_.setLayout = gpu::createSetLayout(
+      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs},
+            {5, kSsbo, kVs}, {6, kSsbo, kVs}, {7, kSsbo, kVs},
+            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
+  impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
+  desc.vertex = shaders::crowd_impostor_vert;
+  desc.fragment = shaders::crowd_impostor_frag;
+  desc.layout = impostor_.layout;
+  impostor_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 }
 
 namespace {
@@ -315,11 +342,12 @@ struct SetWriter {
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
   // Four pipelines per slot, plus the naive baseline's draw set (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 48 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 7 * framesInFlight}};
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 60 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 8 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 7 * framesInFlight;
-  pci.poolSizeCount = 2;
+  pci.maxSets = 8 * framesInFlight;
+  pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
@@ -327,27 +355,43 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
                          MemoryDomain::kUpload);
     const VkDescriptorSetLayout layouts[] = {cull_.setLayout, finalize_.setLayout,
                                              blend_.setLayout, draw_.setLayout,
-                                             skin_.setLayout, drawSkinned_.setLayout};
-    VkDescriptorSet sets[6];
+                                             skin_.setLayout, drawSkinned_.setLayout,
+                                             impostor_.setLayout};
+    VkDescriptorSet sets[7];
     VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     ai.descriptorPool = pool_;
-    ai.descriptorSetCount = 6;
+    ai.descriptorSetCount = atlas_ ? 7 : 6;
     ai.pSetLayouts = layouts;
     VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets));
-    sets_.push_back({sets[0], sets[1], sets[2], sets[3], sets[4], sets[5]});
+    sets_.push_back({sets[0], sets[1], sets[2], sets[3], sets[4], sets[5],
+                     atlas_ ? sets[6] : VK_NULL_HANDLE});
     const Buffer& frame = frames_.back();
     SetWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
-    SetWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).write(dev);
+    SetWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
+        .write(dev);
     SetWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
-        .ssbo(palettes_).write(dev);
+        .ssbo(palettes_).ssbo(slots_).write(dev);
     SetWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
         .write(dev);
     SetWriter{sets[4]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
         .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
     SetWriter{sets[5]}.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_).write(dev);
+    if (atlas_) {
+      SetWriter{sets[6]}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_).ssbo(keyViews_)
+          .ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_).write(dev);
+      const VkDescriptorImageInfo image{atlasSampler_, atlas_->image.view(),
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      w.dstSet = sets[6];
+      w.dstBinding = 8;
+      w.descriptorCount = 1;
+      w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w.pImageInfo = &image;
+      vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+    }
   }
 }
 
@@ -369,6 +413,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.lightColor = glm::vec4(l.color, l.intensity);
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
+  f.options = glm::uvec4(atlas_ ? 2u : VANTAGE_NONE, 0, 0, 0);
   std::memcpy(frames_[slot].mapped(), &f, sizeof f);
 }
 
@@ -465,6 +510,14 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skin
   vkCmdDrawIndexedIndirectCount(cb, draws_.handle(), 0, counters_.handle(),
                                 offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
                                 sizeof(gpu::DrawCommandGpu));
+  if (atlas_) {  // far characters: one quad each, counted in drawCount.y
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.pipeline);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.layout, 0, 1,
+                            &sets_[slot].impostor, 0, nullptr);
+    vkCmdDrawIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
+                           offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
+                           bucketCount_, sizeof(gpu::DrawArraysCommandGpu));
+  }
   if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
     stamp(cb, timestamps_, 5 * slot + 4);
     timestampsOpen_[slot] = false;
@@ -491,8 +544,9 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &skinned_, &bucketInfo_})
+                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_})
     total += b->size();
+  if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})
     for (const Buffer& b : *list) total += b.size();
   return total;
@@ -577,6 +631,9 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
     copy(skinned_, r.skinned.size() * sizeof(gpu::CrowdSkinnedGpu), r.skinned.data());
   r.draws.resize(std::min(r.counters.drawCount.x, bucketCount_));
   if (!r.draws.empty()) copy(draws_, r.draws.size() * sizeof(gpu::DrawCommandGpu), r.draws.data());
+  r.impostorDraws.resize(std::min(r.counters.drawCount.y, bucketCount_));
+  if (!r.impostorDraws.empty())
+    copy(impostorDraws_, r.impostorDraws.size() * sizeof(gpu::DrawArraysCommandGpu), r.impostorDraws.data());
   return r;
 }
 

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,6 +38,9 @@ struct CrowdRenderOptions {
   // Compute skinning's output, in vertices (32 bytes each); 0 = instances * 48, within
   // [65,536, 3,000,000]. Characters beyond it are not drawn (Readback::counters.visible.y tells).
   std::uint32_t maxSkinnedVertices = 0;
+  // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
+  // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
+  bool impostors = true;
 };
 
 struct CrowdFrameSettings {
@@ -77,7 +81,8 @@ class CrowdRenderer {
     std::vector<gpu::InstanceStateGpu> states;   // per instance
     std::vector<gpu::StencilGpu> stencils;       // per visible slot
     std::vector<glm::mat4> palettes;             // per visible slot * paletteStride()
-    std::vector<gpu::DrawCommandGpu> draws;      // the compacted records (counters.drawCount.x)
+    std::vector<gpu::DrawCommandGpu> draws;      // the compacted mesh records (counters.drawCount.x)
+    std::vector<gpu::DrawArraysCommandGpu> impostorDraws;  // impostor records (drawCount.y)
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
   };
@@ -119,7 +124,9 @@ class CrowdRenderer {
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
-      skinned_, bucketInfo_;
+      skinned_, bucketInfo_, impostorDraws_, impostorInfo_;
+  std::unique_ptr<struct ImpostorAtlas> atlas_;
+  VkSampler atlasSampler_ = VK_NULL_HANDLE;
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
   std::vector<VkDescriptorSet> naiveSets_;
@@ -127,11 +134,11 @@ class CrowdRenderer {
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;
-  gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_;
+  gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
   VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
-    VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned;
+    VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned, impostor;
   };
   std::vector<Sets> sets_;
 };

@@ -180,6 +180,7 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
                  "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
   if (!full) return r;
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
+  for (const auto& d : rb.impostorDraws) r.triangles += d.vertexCount / 3;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
   if (!o.png.empty() && count == o.counts.back()) {
     auto px = targets[0]->pixels();

@@ -201,11 +201,20 @@ struct DrawCommandGpu {
 };
 VANTAGE_CHECK_LAYOUT(DrawCommandGpu, 20);
 
+// VkDrawIndirectCommand (non-indexed), for impostors: all of a bucket's quads in one instance.
+struct DrawArraysCommandGpu {
+  uint vertexCount;
+  uint instanceCount;
+  uint firstVertex;
+  uint firstInstance;
+};
+VANTAGE_CHECK_LAYOUT(DrawArraysCommandGpu, 16);
+
 // Counters reset every frame.
 struct CrowdCountersGpu {
   uvec4 visible;         // x visible characters (= palette slots used), y skinned vertices used
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
-  uvec4 drawCount;       // x non-empty draw buckets (the count for vkCmdDrawIndexedIndirectCount)
+  uvec4 drawCount;       // x non-empty mesh records, y non-empty impostor records (draw counts)
   uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character
 };
 VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 64);
@@ -223,8 +232,19 @@ struct CrowdFrameGpu {
   vec4 lightColor;
   vec4 ambientColor;
   vec4 skyColor;
+  uvec4 options;        // x the level drawn as impostors (VANTAGE_NONE: none)
 };
-VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 320);
+VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 336);
+
+// Far characters as camera-facing impostors: one atlas tile per (key pose, yaw bin), rendered
+// at start-up from the character itself (render/impostor_atlas.h).
+#define VANTAGE_IMPOSTOR_YAW_BINS 8u
+
+struct ImpostorArchetypeGpu {
+  vec4 centerSize;  // xyz tile centre (character space), w tile edge (character units)
+  uvec4 rows;       // x first atlas row (one row per key pose), y atlas rows in all
+};
+VANTAGE_CHECK_LAYOUT(ImpostorArchetypeGpu, 32);
 
 // One bind-pose vertex of an archetype LOD mesh (vertex pulling).
 struct CrowdVertexGpu {

@@ -1,0 +1,62 @@
+#version 460
+// Far characters: a camera-facing quad (rotating about +Y) textured with the atlas tile of the
+// character's dominant key pose seen from the nearest of VANTAGE_IMPOSTOR_YAW_BINS directions,
+// so a crest of arms-up spectators still reads from the far end of the stadium.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
+layout(std430, set = 0, binding = 1) readonly buffer Instances { InstanceGpu instances[]; };
+layout(std430, set = 0, binding = 2) readonly buffer DrawList { uvec2 drawList[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Stencils { StencilGpu stencils[]; };
+layout(std430, set = 0, binding = 4) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
+layout(std430, set = 0, binding = 5) readonly buffer Stations { StationGpu stations[]; };
+layout(std430, set = 0, binding = 6) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
+layout(std430, set = 0, binding = 7) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
+
+layout(location = 0) out vec2 outUv;
+layout(location = 1) out vec3 outTint;
+
+void main() {
+  // Six vertices per character (two triangles), all characters of the bucket in one instance.
+  const uvec2 entry = drawList[uint(gl_VertexIndex) / 6u];
+  const InstanceGpu inst = instances[entry.x];
+  const uint archetype = inst.info.x;
+  const ImpostorArchetypeGpu imp = impostors[archetype];
+
+  // The dominant key pose of the character's stencil (the heavier bracketing station).
+  const StencilGpu s = stencils[entry.y];
+  uint best = 0u;
+  float bestWeight = -1.0;
+  for (uint i = 0u; i < s.header.x; ++i) {
+    const float w = uintBitsToFloat(s.entries[i].z), beta = uintBitsToFloat(s.entries[i].w);
+    const KeyViewGpu k = keyViews[archetypes[archetype].offsets.x + s.entries[i].x];
+    const uint station = k.stations.x + s.entries[i].y + (beta > 0.5 && s.entries[i].y + 1u < k.stations.y ? 1u : 0u);
+    const float weight = w * max(beta, 1.0 - beta);
+    if (weight > bestWeight) {
+      bestWeight = weight;
+      best = floatBitsToUint(stations[station].distancePose.y);
+    }
+  }
+
+  // The yaw bin: where the camera is, seen from the character (character faces +Z).
+  const vec3 eye = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz - imp.centerSize.xyz;
+  const float yaw = atan(eye.x, eye.z);
+  const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
+                            float(VANTAGE_IMPOSTOR_YAW_BINS)));
+
+  const vec2 corners[6] = vec2[6](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5),
+                                  vec2(-0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
+  const vec2 c = corners[uint(gl_VertexIndex) % 6u];
+  const vec3 center = (inst.placement * vec4(imp.centerSize.xyz, 1.0)).xyz;
+  const vec3 toCamera = frame.cameraPosition.xyz - center;
+  vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
+  right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
+  const float size = imp.centerSize.w * inst.shape.x;
+  const vec3 world = center + (c.x * right + c.y * vec3(0.0, 1.0, 0.0)) * size;
+  const uint row = imp.rows.x + best;
+  outUv = vec2((float(bin) + c.x + 0.5) / float(VANTAGE_IMPOSTOR_YAW_BINS),
+               (float(row) + 0.5 - c.y) / float(imp.rows.y));
+  outTint = inst.tint.rgb;
+  gl_Position = frame.viewProj * vec4(world, 1.0);
+}
