@@ -13,6 +13,7 @@ layout(std430, set = 0, binding = 4) readonly buffer KeyViews { KeyViewGpu keyVi
 layout(std430, set = 0, binding = 5) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
 layout(std430, set = 0, binding = 7) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
+layout(std430, set = 0, binding = 9) readonly buffer Rows { ImpostorRowGpu rows[]; };
 
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;
@@ -39,8 +40,10 @@ void main() {
     }
   }
 
+  const uint row = imp.rows.x + best;
+  const ImpostorRowGpu tile = rows[row];
   // The yaw bin: where the camera is, seen from the character (character faces +Z).
-  const vec3 eye = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz - imp.centerSize.xyz;
+  const vec3 eye = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz - tile.frame.xyz;
   const float yaw = atan(eye.x, eye.z);
   const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
                             float(VANTAGE_IMPOSTOR_YAW_BINS)));
@@ -48,13 +51,12 @@ void main() {
   const vec2 corners[6] = vec2[6](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5),
                                   vec2(-0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
   const vec2 c = corners[uint(gl_VertexIndex) % 6u];
-  const vec3 center = (inst.placement * vec4(imp.centerSize.xyz, 1.0)).xyz;
+  const vec3 center = (inst.placement * vec4(tile.frame.xyz, 1.0)).xyz;
   const vec3 toCamera = frame.cameraPosition.xyz - center;
   vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
   right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
-  const float size = imp.centerSize.w * inst.shape.x;
-  const vec3 world = center + (c.x * right + c.y * vec3(0.0, 1.0, 0.0)) * size;
-  const uint row = imp.rows.x + best;
+  const vec3 world = center + (c.x * tile.frame.w * right + c.y * tile.size.x * vec3(0.0, 1.0, 0.0)) *
+                                 inst.shape.x;
   outUv = vec2((float(bin) + c.x + 0.5) / float(VANTAGE_IMPOSTOR_YAW_BINS),
                (float(row) + 0.5 - c.y) / float(imp.rows.y));
   outTint = inst.tint.rgb;

@@ -184,12 +184,14 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   if (options_.impostors) {
     atlas_ = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx_, crowd));
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
+    impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage);
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &atlasSampler_));
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
+    impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage, MemoryDomain::kDevice);
   }
   skinnedCapacity_ = !compute ? 0
                      : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
@@ -302,7 +304,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   impostor_.setLayout = gpu::createSetLayout(
       dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs},
             {5, kSsbo, kVs}, {6, kSsbo, kVs}, {7, kSsbo, kVs},
-            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
+            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}, {9, kSsbo, kVs}});
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -391,6 +393,14 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
       w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
       w.pImageInfo = &image;
       vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+      const VkDescriptorBufferInfo rowsInfo{impostorRows_.handle(), 0, VK_WHOLE_SIZE};
+      VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      wr.dstSet = sets[6];
+      wr.dstBinding = 9;
+      wr.descriptorCount = 1;
+      wr.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      wr.pBufferInfo = &rowsInfo;
+      vkUpdateDescriptorSets(dev, 1, &wr, 0, nullptr);
     }
   }
 }
@@ -544,7 +554,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_})
+                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})

@@ -124,7 +124,7 @@ class CrowdRenderer {
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
-      skinned_, bucketInfo_, impostorDraws_, impostorInfo_;
+      skinned_, bucketInfo_, impostorDraws_, impostorInfo_, impostorRows_;
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   std::vector<gpu::Buffer> frames_;  // per frame in flight

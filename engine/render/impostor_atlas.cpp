@@ -10,29 +10,31 @@
 namespace vantage::render {
 namespace {
 
-// A square frame around every key pose: centre and edge in character space.
-glm::vec4 tileFrame(const Archetype& a) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
-  const Character& c = *a.character;
+// The frame around one key pose (character space): centre, width, height. The quad turns with
+// the camera about +Y, so its width holds the pose's largest horizontal extent from any side
+// (the radius of its footprint around the centre, twice).
+gpu::ImpostorRowGpu tileFrame(const Character& c, const Pose& p) {
   std::vector<glm::mat4> model(c.nodes.size()), palette(c.palette.size());
   std::vector<SkinnedVertex> verts(c.vertices.size());
-  for (const Pose& p : a.viewSpace->poses()) {
-    computeModelMatrices(c, p, model);
-    computeSkinPalette(c, model, palette);
-    skinVertices(c, p, palette, verts);
-    for (const Primitive& prim : c.primitives) {
-      if (prim.lod != 0) continue;
+  computeModelMatrices(c, p, model);
+  computeSkinPalette(c, model, palette);
+  skinVertices(c, p, palette, verts);
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const Primitive& prim : c.primitives)
+    if (prim.lod == 0)
       for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v) {
         lo = glm::min(lo, verts[v].position);
         hi = glm::max(hi, verts[v].position);
       }
-    }
-  }
-  if (!(lo.x <= hi.x)) return glm::vec4(0.0f, 1.0f, 0.0f, 2.0f);
+  if (!(lo.x <= hi.x)) return {glm::vec4(0.0f, 1.0f, 0.0f, 1.0f), glm::vec4(2.0f, 0, 0, 0)};
   const glm::vec3 center = 0.5f * (lo + hi);
-  // The tile turns with the yaw: its width must hold the widest horizontal extent.
-  const float horizontal = glm::length(glm::vec2(hi.x - lo.x, hi.z - lo.z));
-  return glm::vec4(center, 1.08f * std::max(horizontal, hi.y - lo.y));
+  float radius = 0.0f;
+  for (const Primitive& prim : c.primitives)
+    if (prim.lod == 0)
+      for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v)
+        radius = std::max(radius, glm::length(glm::vec2(verts[v].position.x - center.x,
+                                                        verts[v].position.z - center.z)));
+  return {glm::vec4(center, 2.0f * radius * 1.04f), glm::vec4((hi.y - lo.y) * 1.04f, 0, 0, 0)};
 }
 
 }  // namespace
@@ -41,11 +43,12 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
   ImpostorAtlas atlas;
   atlas.tileSize = tileSize;
   for (const Archetype& a : crowd.archetypes) {
-    atlas.archetypes.push_back({tileFrame(a), glm::uvec4(atlas.rows, 0, 0, 0)});
-    atlas.rows += std::uint32_t(a.viewSpace->poses().size());
+    atlas.archetypes.push_back({glm::uvec4(atlas.rowCount, 0, 0, 0)});
+    for (const Pose& p : a.viewSpace->poses()) atlas.rows.push_back(tileFrame(*a.character, p));
+    atlas.rowCount += std::uint32_t(a.viewSpace->poses().size());
   }
-  for (auto& t : atlas.archetypes) t.rows.y = std::max(atlas.rows, 1u);
-  const std::uint32_t width = tileSize * atlas.columns, height = tileSize * std::max(atlas.rows, 1u);
+  for (auto& t : atlas.archetypes) t.rows.y = std::max(atlas.rowCount, 1u);
+  const std::uint32_t width = tileSize * atlas.columns, height = tileSize * std::max(atlas.rowCount, 1u);
   std::vector<std::uint8_t> pixels(std::size_t{width} * height * 4, 0);
 
   OffscreenTarget target(ctx, {tileSize, tileSize});
@@ -53,11 +56,13 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
   for (std::size_t ai = 0; ai < crowd.archetypes.size(); ++ai) {
     const Archetype& a = crowd.archetypes[ai];
     const Character& c = *a.character;
-    const glm::vec4 frame = atlas.archetypes[ai].centerSize;
     CharacterRenderer renderer(ctx, c, target.colorFormat(), kDepthFormat, 1);
     std::vector<glm::mat4> model(c.nodes.size()), palette(c.palette.size());
     for (std::size_t p = 0; p < a.viewSpace->poses().size(); ++p) {
       const Pose& pose = a.viewSpace->poses()[p];
+      const std::size_t row = atlas.archetypes[ai].rows.x + p;
+      const gpu::ImpostorRowGpu& frame = atlas.rows[row];
+      const float w = frame.frame.w, h = frame.size.x;
       computeModelMatrices(c, pose, model);
       computeSkinPalette(c, model, palette);
       for (std::uint32_t bin = 0; bin < atlas.columns; ++bin) {
@@ -66,12 +71,13 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
         const float yaw = 6.2831853f * float(bin) / float(atlas.columns);
         Camera cam;
         cam.fovYDegrees = 6.0f;
-        const float distance = 0.5f * frame.w / std::tan(glm::radians(cam.fovYDegrees) * 0.5f);
-        cam.target = glm::vec3(frame);
+        const float distance = 0.5f * h / std::tan(glm::radians(cam.fovYDegrees) * 0.5f);
+        cam.target = glm::vec3(frame.frame);
         cam.position = cam.target + distance * glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw));
-        cam.nearPlane = distance - frame.w;
-        cam.farPlane = distance + frame.w;
-        renderer.update(0, palette, pose.morphWeights, makeFrameUniforms(cam, 1.0f, light));
+        cam.nearPlane = distance - std::max(w, h);
+        cam.farPlane = distance + std::max(w, h);
+        // The square tile holds the w x h frame: the projection's aspect stretches it.
+        renderer.update(0, palette, pose.morphWeights, makeFrameUniforms(cam, w / h, light));
         ctx.submitAndWait([&](VkCommandBuffer cb) {
           renderer.recordSkin(cb, 0);
           target.begin(cb, glm::vec4(0.0f));
@@ -79,7 +85,6 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
           target.endAndCopy(cb);
         });
         const std::vector<std::uint8_t> tile = target.pixels();
-        const std::size_t row = atlas.archetypes[ai].rows.x + p;
         for (std::uint32_t y = 0; y < tileSize; ++y)
           std::copy_n(tile.begin() + std::size_t{y} * tileSize * 4, tileSize * 4,
                       pixels.begin() + ((row * tileSize + y) * width + std::size_t{bin} * tileSize) * 4);

@@ -15,8 +15,9 @@ namespace vantage::render {
 
 struct ImpostorAtlas {
   gpu::Image image;                                 // RGBA8 sRGB, shader-readable
-  std::uint32_t tileSize = 64, columns = VANTAGE_IMPOSTOR_YAW_BINS, rows = 0;
-  std::vector<gpu::ImpostorArchetypeGpu> archetypes;  // per archetype: tile frame and first row
+  std::uint32_t tileSize = 64, columns = VANTAGE_IMPOSTOR_YAW_BINS, rowCount = 0;
+  std::vector<gpu::ImpostorArchetypeGpu> archetypes;  // per archetype: its first row
+  std::vector<gpu::ImpostorRowGpu> rows;              // per row (key pose): the tiles' frame
 };
 
 ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uint32_t tileSize = 64);

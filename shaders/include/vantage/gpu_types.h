@@ -241,10 +241,17 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 336);
 #define VANTAGE_IMPOSTOR_YAW_BINS 8u
 
 struct ImpostorArchetypeGpu {
-  vec4 centerSize;  // xyz tile centre (character space), w tile edge (character units)
-  uvec4 rows;       // x first atlas row (one row per key pose), y atlas rows in all
+  uvec4 rows;  // x first atlas row (one row per key pose), y atlas rows in all
 };
-VANTAGE_CHECK_LAYOUT(ImpostorArchetypeGpu, 32);
+VANTAGE_CHECK_LAYOUT(ImpostorArchetypeGpu, 16);
+
+// One atlas row = one key pose: the frame its tiles show, as tight as the pose allows (a narrow
+// quad for arms down, a wide one for arms out): less fill for the same picture.
+struct ImpostorRowGpu {
+  vec4 frame;  // xyz centre (character space), w width (character units)
+  vec4 size;   // x height
+};
+VANTAGE_CHECK_LAYOUT(ImpostorRowGpu, 32);
 
 // One bind-pose vertex of an archetype LOD mesh (vertex pulling).
 struct CrowdVertexGpu {
