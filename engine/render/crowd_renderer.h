@@ -62,6 +62,7 @@ class CrowdRenderer {
   std::uint32_t bucketCount() const { return bucketCount_; }
   std::uint32_t paletteStride() const { return paletteStride_; }
   CrowdSkinning skinning() const { return options_.skinning; }
+  bool impostors() const { return atlas_ != nullptr; }
   std::uint32_t skinnedCapacity() const { return skinnedCapacity_; }
 
   // Writes slot's frame constants. The slot's previous submission must have retired.

@@ -208,6 +208,7 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
   // against a plain copy of a buffer the size of the palettes.
   std::uint64_t blendBytes = 0;
   for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.visible, std::uint32_t(rb.stencils.size())); ++i) {
+    if (renderer.impostors() && rb.slots[i].info.y % VANTAGE_MAX_LODS == 2) continue;  // not blended
     const Archetype& a = crowd.archetypes[crowd.instances[rb.stencils[i].header.y].archetype];
     const std::uint64_t nodes = a.character->nodes.size(), entries = a.character->palette.size();
     blendBytes += sizeof(gpu::StencilGpu) + 2 * rb.stencils[i].header.x * nodes * sizeof(gpu::JointTransformGpu) +
