@@ -68,7 +68,7 @@ void main() {
   const bool impostor = lod == frame.options.x;
   if (push.skinnedCapacity != 0u && !impostor) {
     first = atomicAdd(counters.visible.y, count);
-    if (first + count > push.skinnedCapacity) first = VANTAGE_NONE;
+    if (first > push.skinnedCapacity || count > push.skinnedCapacity - first) first = VANTAGE_NONE;  // full
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;

@@ -29,5 +29,7 @@ void main() {
   counters.drawCount = uvec4(n, m, 0u, 0u);
   const uint groups = (counters.visible.x + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
-  counters.dispatchSkin = uvec4(counters.visible.x, 1u, 1u, 0u);
+  // One group per character, spread over y past the 65,535 groups a dimension guarantees.
+  const uint v = counters.visible.x;
+  counters.dispatchSkin = uvec4(min(v, 65535u), (v + 65534u) / 65535u, 1u, 0u);
 }

@@ -14,6 +14,7 @@ layout(std430, set = 0, binding = 5) readonly buffer Stations { StationGpu stati
 layout(std430, set = 0, binding = 6) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
 layout(std430, set = 0, binding = 7) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
 layout(std430, set = 0, binding = 9) readonly buffer Rows { ImpostorRowGpu rows[]; };
+layout(set = 0, binding = 8) uniform sampler2D atlasForSize;  // the atlas; only its size here
 
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;
@@ -44,7 +45,8 @@ void main() {
   const ImpostorRowGpu tile = rows[row];
   // The yaw bin: where the camera is, seen from the character (character faces +Z).
   const vec3 eye = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz - tile.frame.xyz;
-  const float yaw = atan(eye.x, eye.z);
+  // Straight above the character the yaw is undefined: any bin will do, keep it defined.
+  const float yaw = abs(eye.x) + abs(eye.z) > 1e-6 ? atan(eye.x, eye.z) : 0.0;
   const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
                             float(VANTAGE_IMPOSTOR_YAW_BINS)));
 
@@ -57,8 +59,11 @@ void main() {
   right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
   const vec3 world = center + (c.x * tile.frame.w * right + c.y * tile.size.x * vec3(0.0, 1.0, 0.0)) *
                                  inst.shape.x;
-  outUv = vec2((float(bin) + c.x + 0.5) / float(VANTAGE_IMPOSTOR_YAW_BINS),
-               (float(row) + 0.5 - c.y) / float(imp.rows.y));
+  // Half a texel inside the tile, so linear filtering never reaches the neighbouring tile.
+  const vec2 inset = vec2(0.5) / vec2(textureSize(atlasForSize, 0));
+  const vec2 lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row) / float(imp.rows.y)) + inset;
+  const vec2 hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row + 1u) / float(imp.rows.y)) - inset;
+  outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
   outTint = inst.tint.rgb;
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

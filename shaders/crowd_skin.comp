@@ -17,7 +17,7 @@ layout(std430, set = 0, binding = 6) readonly buffer Counters { CrowdCountersGpu
 layout(std430, set = 0, binding = 7) writeonly buffer Skinned { CrowdSkinnedGpu skinned[]; };
 
 void main() {
-  const uint slot = gl_WorkGroupID.x;
+  const uint slot = gl_WorkGroupID.y * 65535u + gl_WorkGroupID.x;
   if (slot >= counters.visible.x) return;
   const CrowdSlotGpu s = slots[slot];
   if (s.info.z == VANTAGE_NONE) return;  // no room in the output: not drawn

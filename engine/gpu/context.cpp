@@ -287,9 +287,10 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
                                           &have13};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
   vkGetPhysicalDeviceFeatures2(ctx->physical_, &have);
-  if (!have13.dynamicRendering || !have13.synchronization2 || !have12.drawIndirectCount)
-    return Error{ctx->info_.name +
-                 ": lacks dynamicRendering, synchronization2 or drawIndirectCount"};
+  if (!have13.dynamicRendering || !have13.synchronization2 || !have12.drawIndirectCount ||
+      !have.features.drawIndirectFirstInstance)
+    return Error{ctx->info_.name + ": lacks dynamicRendering, synchronization2, drawIndirectCount "
+                                   "or drawIndirectFirstInstance"};
 
   VkPhysicalDeviceVulkan13Features use13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   use13.dynamicRendering = VK_TRUE;
@@ -303,6 +304,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   use.features.shaderSampledImageArrayDynamicIndexing =
       have.features.shaderSampledImageArrayDynamicIndexing;
   use.features.multiDrawIndirect = have.features.multiDrawIndirect;
+  // Crowd draw records start each (archetype, LOD) bucket at its own firstInstance.
+  use.features.drawIndirectFirstInstance = VK_TRUE;
   use.features.samplerAnisotropy = have.features.samplerAnisotropy;
 
   const float priority = 1.0f;

@@ -12,7 +12,10 @@ namespace vantage::render {
 
 double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repeats) {
   const VkDevice dev = ctx.device();
-  bytes = std::max<std::uint64_t>(bytes / 16 * 16, 16);
+  // Within one storage binding and one dimension of work groups (256 x 16 bytes each).
+  const std::uint64_t limit = std::min<std::uint64_t>(ctx.limits().maxStorageBufferRange,
+                                                      std::uint64_t{65535} * 256 * 16);
+  bytes = std::max<std::uint64_t>(std::min(bytes, limit) / 16 * 16, 16);
   gpu::Buffer src(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                   gpu::MemoryDomain::kDevice);
   gpu::Buffer dst(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::kDevice);

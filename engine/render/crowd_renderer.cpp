@@ -1,6 +1,7 @@
 #include "render/crowd_renderer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 
@@ -23,7 +24,12 @@ std::uint32_t packColor(const glm::vec4& c) {
   return u8(c.r) | u8(c.g) << 8 | u8(c.b) << 16 | u8(c.a) << 24;
 }
 
-std::uint32_t asBits(std::uint32_t v) { return v; }
+// The bits of a uint in a float slot (shaders read them back with floatBitsToUint).
+float uintAsFloatBits(std::uint32_t v) {
+  float f;
+  std::memcpy(&f, &v, sizeof f);
+  return f;
+}
 
 // Everything the GPU reads about archetypes, flattened into arrays.
 struct StaticData {
@@ -51,10 +57,7 @@ void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) 
     d.keyViews.push_back({glm::vec4(k.lookAt, k.time), glm::vec4(k.direction, 0.0f),
                           glm::uvec4(g.offsets.y + k.firstStation, k.stationCount, 0, 0)});
   for (const Station& s : vs.stations()) {
-    float poseBits;
-    const std::uint32_t pose = asBits(s.pose);
-    std::memcpy(&poseBits, &pose, sizeof poseBits);
-    d.stations.push_back({glm::vec4(s.distance, poseBits, 0.0f, 0.0f)});
+    d.stations.push_back({glm::vec4(s.distance, uintAsFloatBits(s.pose), 0.0f, 0.0f)});
   }
   for (const HullTriangle& t : vs.hull()) d.hull.push_back(glm::uvec4(t.a, t.b, t.c, 0));
   for (const Pose& p : vs.poses())
@@ -129,10 +132,44 @@ void addCharacter(const Character& c, StaticData& d, gpu::CrowdArchetypeGpu& g) 
 
 }  // namespace
 
+Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
+                                  const CrowdRenderOptions& options) {
+  std::uint64_t stride = 1, poses = 0;
+  for (std::size_t a = 0; a < crowd.archetypes.size(); ++a) {
+    const Character& c = *crowd.archetypes[a].character;
+    if (c.nodes.size() > VANTAGE_MAX_NODES)
+      return Error{"archetype " + std::to_string(a) + ": " + std::to_string(c.nodes.size()) +
+                   " nodes; the crowd blend pass holds at most " + std::to_string(VANTAGE_MAX_NODES)};
+    stride = std::max<std::uint64_t>(stride, c.palette.size());
+    poses += crowd.archetypes[a].viewSpace->poses().size();
+  }
+  const std::uint64_t n = std::max<std::size_t>(crowd.instances.size(), 1);
+  const std::uint64_t buckets = crowd.archetypes.size() * VANTAGE_MAX_LODS;
+  const std::uint64_t range = ctx.limits().maxStorageBufferRange;
+  const struct {
+    const char* what;
+    std::uint64_t bytes;
+  } buffers[] = {{"instances", n * sizeof(gpu::InstanceGpu)},
+                 {"stencils", n * sizeof(gpu::StencilGpu)},
+                 {"palettes", n * stride * sizeof(glm::mat4)},
+                 {"draw lists", buckets * n * sizeof(glm::uvec2)}};
+  for (const auto& b : buffers)
+    if (b.bytes > range)
+      return Error{std::to_string(crowd.instances.size()) + " characters need " +
+                   std::to_string(b.bytes >> 20) + " MB of " + b.what + " in one buffer; " +
+                   ctx.info().name + " allows " + std::to_string(range >> 20) +
+                   " MB per storage buffer: use fewer characters"};
+  if (options.impostors && poses * 64 > ctx.limits().maxImageDimension2D)
+    return Error{std::to_string(poses) + " key poses in all: the impostor atlas would exceed " +
+                 std::to_string(ctx.limits().maxImageDimension2D) + " pixels"};
+  return Ok{};
+}
+
 CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat colorFormat,
                              VkFormat depthFormat, std::uint32_t framesInFlight,
                              const CrowdRenderOptions& options)
     : ctx_(ctx), crowd_(crowd), options_(options) {
+  assert(checkLimits(ctx, crowd, options).ok());
   uploadStatic(crowd);
   createPipelines(colorFormat, depthFormat);
   createDescriptors(framesInFlight);
@@ -304,7 +341,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   impostor_.setLayout = gpu::createSetLayout(
       dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs},
             {5, kSsbo, kVs}, {6, kSsbo, kVs}, {7, kSsbo, kVs},
-            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}, {9, kSsbo, kVs}});
+            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kVs | kFs}, {9, kSsbo, kVs}});
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -343,7 +380,8 @@ struct SetWriter {
 
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
-  // Four pipelines per slot, plus the naive baseline's draw set (allocated when first used).
+  // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor) plus the
+  // naive baseline's draw set (allocated when first used).
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 60 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 8 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framesInFlight}};

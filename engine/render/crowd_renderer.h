@@ -51,6 +51,12 @@ struct CrowdFrameSettings {
 
 class CrowdRenderer {
  public:
+  // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange,
+  // skeletons within VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The
+  // constructor's precondition; the error says what to reduce.
+  static Status checkLimits(const gpu::Context& ctx, const Crowd& crowd,
+                            const CrowdRenderOptions& options = {});
+
   // `crowd` must outlive the renderer.
   CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat colorFormat, VkFormat depthFormat,
                 std::uint32_t framesInFlight, const CrowdRenderOptions& options = {});

@@ -58,7 +58,7 @@ Result<std::vector<std::uint32_t>> parseCounts(const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    VANTAGE_TRY(n, parseUint("--characters", item, 1, 1000000));
+    VANTAGE_TRY(n, parseUint("--characters", item, 1, 500000));
     out.push_back(*n);
   }
   if (out.empty()) return Error{"--characters: expected a list like 1000,10000"};
@@ -72,7 +72,7 @@ Result<BenchOptions> parseOptions(const Args& args) {
     o.counts = *c;
   }
   if (auto v = args.get("--frames")) {
-    VANTAGE_TRY(f, parseUint("--frames", *v, 1, 100000));
+    VANTAGE_TRY(f, parseUint("--frames", *v, 2, 100000));  // frame times are intervals
     o.frames = *f;
   }
   if (auto v = args.get("--size")) {
@@ -264,6 +264,13 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   VANTAGE_INFO("device: %s (%s), LP_NUM_THREADS=%s", gpu.info().name.c_str(),
                gpu.info().driverVersion.c_str(), lp ? lp : "unset");
 
+  for (std::uint32_t count : options->counts) {  // refuse what this device cannot hold, up front
+    Crowd probe;
+    probe.archetypes = archetypes;
+    probe.instances.resize(count);
+    if (auto st = render::CrowdRenderer::checkLimits(gpu, probe); !st)
+      return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
+  }
   std::vector<BenchResult> results;
   double startupMs = 0.0;
   for (std::uint32_t count : options->counts) {
