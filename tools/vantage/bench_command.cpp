@@ -72,7 +72,7 @@ Result<BenchOptions> parseOptions(const Args& args) {
     o.counts = *c;
   }
   if (auto v = args.get("--frames")) {
-    VANTAGE_TRY(f, parseUint("--frames", *v, 2, 100000));  // frame times are intervals
+    VANTAGE_TRY(f, parseUint("--frames", *v, 1, 100000));
     o.frames = *f;
   }
   if (auto v = args.get("--size")) {
@@ -100,9 +100,9 @@ double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// Frames through the ring; `record` fills one frame's command buffer. Returns per-frame wall
-// times at steady state (interval between successive frame starts, which wait on the frame two
-// back: the pipeline's throughput).
+// Frames through the ring; `record` fills one frame's command buffer. Returns `frames` per-frame
+// wall times at steady state (intervals between successive frame starts once the ring is full,
+// each waiting on the frame two back: the pipeline's throughput).
 template <class Record>
 std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Record&& record,
                               std::uint32_t frames, bool warm) {
@@ -111,10 +111,13 @@ std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Recor
   auto last = Clock::now();
   for (std::uint32_t i = 0;; ++i) {
     if (warm && msSince(phaseStart) >= o.warmupSeconds * 1e3 && i >= 3) break;
-    if (!warm && (o.runSeconds > 0 ? msSince(phaseStart) >= o.runSeconds * 1e3 : i >= frames)) break;
+    if (!warm && (o.runSeconds > 0 ? msSince(phaseStart) >= o.runSeconds * 1e3 && !times.empty()
+                                    : times.size() >= frames))
+      break;
     gpu::FrameSlot& slot = ring.begin();
     const auto now = Clock::now();
-    if (i > 0) times.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+    // Until the ring is full, begin() does not wait: those intervals say nothing about throughput.
+    if (i > ring.size()) times.push_back(std::chrono::duration<double, std::milli>(now - last).count());
     last = now;
     record(slot, i);
     ring.submit(slot);
