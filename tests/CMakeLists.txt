@@ -25,7 +25,8 @@ vantage_add_test(vantage_anim_tests SOURCES anim_test.cpp DEPENDS vantage_anim L
 add_subdirectory(benchmarks)
 
 # The shipped view spaces follow the documented JSON Schema; a violating file is rejected.
-file(GLOB sample_viewspaces ${PROJECT_SOURCE_DIR}/demos/viewspaces/*.json)
+file(GLOB sample_viewspaces ${PROJECT_SOURCE_DIR}/demos/viewspaces/*.json
+                            ${PROJECT_SOURCE_DIR}/demos/mexican_wave/wave_*.json)
 add_test(NAME schema.viewspace_samples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
                  ${PROJECT_SOURCE_DIR}/docs/viewspace.schema.json ${sample_viewspaces})
@@ -33,8 +34,13 @@ add_test(NAME schema.viewspace_rejects_violation
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py --expect-invalid
                  ${PROJECT_SOURCE_DIR}/docs/viewspace.schema.json
                  ${VANTAGE_TEST_DATA_DIR}/bad/viewspace_schema_violation.json)
-set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation PROPERTIES LABELS cpu)
+add_test(NAME schema.scene_samples
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
+                 ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/demos/mexican_wave/scene.json)
+set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation schema.scene_samples
+                     PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
+vantage_add_test(vantage_scene_tests SOURCES scene_test.cpp DEPENDS vantage_io LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 

@@ -10,6 +10,6 @@ build/tools/vantage render demos/assets/CesiumMan/CesiumMan.glb --time 0.5 --out
 build/tools/vantage render demos/assets/RobotExpressive/RobotExpressive.glb --clip Wave --time 0.6 --out out/robot_wave.png
 V=demos/viewspaces
 build/tools/vantage render $V/sphere_1a.json --camera 2.2,1.4,2.2 --out out/view_dependent_pose.png
-build/tools/vantage bench $V/wave_blue.json,$V/wave_red.json,$V/wave_yellow.json \
-  --characters 10000 --frames 10 --no-naive --png out/crowd.png --json out/crowd_bench.json >/dev/null
+build/tools/vantage bench demos/mexican_wave/scene.json --frames 10 --no-naive \
+  --png out/crowd.png --json out/crowd_bench.json >/dev/null
 echo "wrote out/cesium_man.png, out/robot_wave.png, out/view_dependent_pose.png, out/crowd.png (+ out/crowd_bench.json)"

@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +20,7 @@
 #include "crowd/scenes.h"
 #include "gpu/commands.h"
 #include "gpu/image_io.h"
+#include "io/scene_json.h"
 #include "io/viewspace_json.h"
 #include "render/ceilings.h"
 #include "render/crowd_renderer.h"
@@ -126,14 +130,22 @@ std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Recor
   return times;
 }
 
-BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::uint32_t count,
+// What a bench run draws: the archetypes, their layout and the global camera over time (from a
+// scene file, or the synthetic stadium and its circling camera).
+struct BenchScene {
+  std::vector<Archetype> archetypes;
+  StadiumGridOptions layout;
+  std::function<GlobalCamera(float)> camera;
+};
+
+BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t count,
                      const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart,
                      render::CrowdSkinning skinning, bool full) {
   BenchResult r;
   r.characters = count;
   Crowd crowd;
-  crowd.archetypes = std::move(archetypes);
-  StadiumGridOptions grid;
+  crowd.archetypes = scene.archetypes;
+  StadiumGridOptions grid = scene.layout;
   grid.characters = count;
   fillStadiumGrid(crowd, grid);
   const VkExtent2D extent{o.size.width, o.size.height};
@@ -151,7 +163,7 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
   auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
     render::CrowdRenderer::PassTimes p;
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
-    renderer.update(slot.index, stadiumCamera(grid, t), extent, {});
+    renderer.update(slot.index, scene.camera(t), extent, {});
     t += 1.0f / 30.0f;
     renderer.recordCompute(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
@@ -199,7 +211,7 @@ BenchResult benchOne(gpu::Context& gpu, std::vector<Archetype> archetypes, std::
   r.ceilingMs = percentile(ceiling, 0.5);
   if (o.naive) {
     const auto naive = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
-      const GlobalCamera cam = stadiumCamera(grid, t);
+      const GlobalCamera cam = scene.camera(t);
       renderer.update(slot.index, cam, extent, {});
       targets[slot.index]->begin(slot.cmd, sky);
       renderer.recordNaive(slot.cmd, slot.index, cam, extent);
@@ -242,19 +254,32 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     std::fprintf(stderr, "vantage bench: expected VIEWSPACE.json[,VIEWSPACE.json...] (see vantage --help)\n");
     return kExitUsage;
   }
-  // Until scene files exist, the input names the archetypes' view spaces; the layout is the
-  // synthetic stadium grid (crowd/scenes.h).
-  std::vector<Archetype> archetypes;
-  std::stringstream ss(args->positional[0]);
-  std::string file;
-  while (std::getline(ss, file, ',')) {
-    auto loaded = loadViewSpace(file);
-    if (!loaded) return std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str()), kExitBadInput;
-    auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
-    auto a = makeArchetype(loaded->character, vs, loaded->stencil);
-    if (!a) return std::fprintf(stderr, "error: %s: %s\n", file.c_str(), a.error().message.c_str()), kExitBadInput;
-    archetypes.push_back(std::move(a).value());
+  // A scene file, or a list of view spaces placed on the synthetic stadium grid.
+  BenchScene scene;
+  std::optional<Scene> loadedScene;
+  if (looksLikeScene(args->positional[0])) {
+    auto s = loadScene(args->positional[0]);
+    if (!s) return std::fprintf(stderr, "error: %s\n", s.error().message.c_str()), kExitBadInput;
+    loadedScene = std::move(s).value();
+    scene.archetypes = loadedScene->crowd.archetypes;
+    scene.layout = loadedScene->layout;
+    const Scene* sc = &*loadedScene;
+    scene.camera = [sc](float t) { return sc->camera(std::fmod(t, std::max(sc->duration(), 1e-3f))); };
+    if (!args->get("--characters")) options->counts = {loadedScene->layout.characters};
+  } else {
+    std::stringstream ss(args->positional[0]);
+    std::string file;
+    while (std::getline(ss, file, ',')) {
+      auto loaded = loadViewSpace(file);
+      if (!loaded) return std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str()), kExitBadInput;
+      auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
+      auto a = makeArchetype(loaded->character, vs, loaded->stencil);
+      if (!a) return std::fprintf(stderr, "error: %s: %s\n", file.c_str(), a.error().message.c_str()), kExitBadInput;
+      scene.archetypes.push_back(std::move(a).value());
+    }
+    scene.camera = [layout = scene.layout](float t) { return stadiumCamera(layout, t); };
   }
+  const std::vector<Archetype>& archetypes = scene.archetypes;
 
   gpu::ContextOptions co;
   co.device = args->get("--device").value_or("");
@@ -277,10 +302,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   std::vector<BenchResult> results;
   double startupMs = 0.0;
   for (std::uint32_t count : options->counts) {
-    results.push_back(benchOne(gpu, archetypes, count, *options, results.empty() ? &startupMs : nullptr,
+    results.push_back(benchOne(gpu, scene, count, *options, results.empty() ? &startupMs : nullptr,
                                processStart, render::CrowdRenderOptions{}.skinning, true));
     results.back().otherSkinningMs =
-        benchOne(gpu, archetypes, count, *options, nullptr, processStart,
+        benchOne(gpu, scene, count, *options, nullptr, processStart,
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
     VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, "

@@ -1,0 +1,227 @@
+#include "io/scene_json.h"
+
+#include <filesystem>
+#include <map>
+
+#include "core/file.h"
+#include "io/json_read.h"
+#include "io/viewspace_json.h"
+
+namespace vantage {
+namespace {
+
+using json::Json;
+using json::element;
+using json::member;
+
+constexpr std::uint32_t kMaxCharacters = 500000;
+
+Result<std::vector<Archetype>> parseArchetypes(const Json& doc, const std::string& folder,
+                                               const std::string& root,
+                                               std::map<std::string, std::uint32_t>& names) {
+  if (!doc.contains("archetypes")) return Error{"archetypes: required"};
+  const Json& list = doc["archetypes"];
+  VANTAGE_RETURN_IF_ERROR(json::requireArray(list, "archetypes"));
+  if (list.empty()) return Error{"archetypes: needs at least one archetype"};
+  std::vector<Archetype> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string p = element("archetypes", i);
+    VANTAGE_RETURN_IF_ERROR(json::requireObject(list[i], p));
+    VANTAGE_RETURN_IF_ERROR(json::checkKeys(list[i], p, {"name", "viewSpace"}));
+    if (!list[i].contains("name") || !list[i].contains("viewSpace"))
+      return Error{p + ": needs name and viewSpace"};
+    VANTAGE_TRY(name, json::toString(list[i]["name"], member(p, "name")));
+    if (names.count(*name)) return Error{member(p, "name") + ": '" + *name + "' is used twice"};
+    VANTAGE_TRY(file, json::toString(list[i]["viewSpace"], member(p, "viewSpace")));
+    VANTAGE_TRY(resolved, resolveWithin(root, folder, *file));
+    ViewSpaceLoadOptions vo;
+    vo.assetRoot = root;
+    auto loaded = loadViewSpace(*resolved, vo);
+    if (!loaded) return Error{member(p, "viewSpace") + ": " + loaded.error().message};
+    auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
+    auto a = makeArchetype(loaded->character, vs, loaded->stencil);
+    if (!a) return Error{member(p, "viewSpace") + ": " + a.error().message};
+    names[*name] = std::uint32_t(out.size());
+    out.push_back(std::move(a).value());
+  }
+  return out;
+}
+
+Status parseCrowd(const Json& doc, StadiumGridOptions& o) {
+  if (!doc.contains("crowd")) return Error{"crowd: required"};
+  const Json& c = doc["crowd"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(c, "crowd"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(c, "crowd", {"layout", "characters", "innerRadius", "rowDepth",
+                                                       "rowRise", "seatWidth", "seed", "mapping"}));
+  if (c.contains("layout") && c["layout"] != "stadiumGrid")
+    return Error{"crowd.layout: must be \"stadiumGrid\" (the only layout so far)"};
+  if (c.contains("characters")) {
+    VANTAGE_TRY(n, json::toUint(c["characters"], "crowd.characters", kMaxCharacters));
+    if (*n == 0) return Error{"crowd.characters: must be >= 1"};
+    o.characters = *n;
+  }
+  auto positive = [&](const char* key, float& out) -> Status {
+    if (!c.contains(key)) return Ok{};
+    VANTAGE_TRY(v, json::toFloat(c[key], member("crowd", key)));
+    if (*v <= 0.0f || *v > 1e4f) return Error{member("crowd", key) + ": must be in (0, 10000]"};
+    out = *v;
+    return Ok{};
+  };
+  if (c.contains("innerRadius")) {
+    const Json& r = c["innerRadius"];
+    if (!r.is_array() || r.size() != 2) return Error{"crowd.innerRadius: expected [x, z]"};
+    VANTAGE_TRY(x, json::toFloat(r[0], "crowd.innerRadius[0]"));
+    VANTAGE_TRY(z, json::toFloat(r[1], "crowd.innerRadius[1]"));
+    if (*x <= 0.0f || *z <= 0.0f || *x > 1e4f || *z > 1e4f)
+      return Error{"crowd.innerRadius: must be in (0, 10000]"};
+    o.innerRadiusX = *x;
+    o.innerRadiusZ = *z;
+  }
+  VANTAGE_RETURN_IF_ERROR(positive("rowDepth", o.rowDepth));
+  VANTAGE_RETURN_IF_ERROR(positive("seatWidth", o.seatWidth));
+  if (c.contains("rowRise")) {
+    VANTAGE_TRY(v, json::toFloat(c["rowRise"], "crowd.rowRise"));
+    if (*v < 0.0f || *v > 100.0f) return Error{"crowd.rowRise: must be in [0, 100]"};
+    o.rowRise = *v;
+  }
+  if (c.contains("seed")) {
+    VANTAGE_TRY(v, json::toUint(c["seed"], "crowd.seed", 0xFFFFFFFFu));
+    o.seed = *v;
+  }
+  if (c.contains("mapping")) {
+    const Json& m = c["mapping"];
+    VANTAGE_RETURN_IF_ERROR(json::requireObject(m, "crowd.mapping"));
+    VANTAGE_RETURN_IF_ERROR(json::checkKeys(m, "crowd.mapping", {"kind", "width"}));
+    VANTAGE_TRY(kind, json::toString(m.value("kind", Json("wave")), "crowd.mapping.kind"));
+    if (*kind == "wave") o.mapping = MappingKind::kWave;
+    else if (*kind == "rigid") o.mapping = MappingKind::kRigid;
+    else return Error{"crowd.mapping.kind: '" + *kind + "': expected wave or rigid"};
+    if (m.contains("width")) {
+      VANTAGE_TRY(w, json::toFloat(m["width"], "crowd.mapping.width"));
+      if (*w <= 0.0f || *w > 6.2832f) return Error{"crowd.mapping.width: must be in (0, 2 pi] radians"};
+      o.waveWidth = *w;
+    }
+  }
+  return Ok{};
+}
+
+Status parseCamera(const Json& doc, Scene& scene) {
+  if (!doc.contains("camera")) return Error{"camera: required"};
+  const Json& c = doc["camera"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(c, "camera"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(c, "camera", {"fovY", "near", "far", "keys"}));
+  if (c.contains("fovY")) {
+    VANTAGE_TRY(v, json::toFloat(c["fovY"], "camera.fovY"));
+    if (*v < 1.0f || *v > 170.0f) return Error{"camera.fovY: must be in [1, 170] degrees"};
+    scene.fovYDegrees = *v;
+  }
+  if (c.contains("near")) {
+    VANTAGE_TRY(v, json::toFloat(c["near"], "camera.near"));
+    scene.nearPlane = *v;
+  }
+  if (c.contains("far")) {
+    VANTAGE_TRY(v, json::toFloat(c["far"], "camera.far"));
+    scene.farPlane = *v;
+  }
+  if (!(scene.nearPlane > 0.0f) || !(scene.farPlane > scene.nearPlane))
+    return Error{"camera: needs 0 < near < far"};
+  if (!c.contains("keys")) return Error{"camera.keys: required"};
+  const Json& keys = c["keys"];
+  VANTAGE_RETURN_IF_ERROR(json::requireArray(keys, "camera.keys"));
+  std::vector<CameraKey> out;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string p = element("camera.keys", i);
+    VANTAGE_RETURN_IF_ERROR(json::requireObject(keys[i], p));
+    VANTAGE_RETURN_IF_ERROR(json::checkKeys(keys[i], p, {"time", "position", "lookAt"}));
+    if (!keys[i].contains("time") || !keys[i].contains("position") || !keys[i].contains("lookAt"))
+      return Error{p + ": needs time, position and lookAt"};
+    VANTAGE_TRY(t, json::toFloat(keys[i]["time"], member(p, "time")));
+    VANTAGE_TRY(pos, json::toVec3(keys[i]["position"], member(p, "position")));
+    VANTAGE_TRY(look, json::toVec3(keys[i]["lookAt"], member(p, "lookAt")));
+    auto cam = cameraLookingAt(*pos, *look);
+    if (!cam) return Error{p + ": " + cam.error().message};
+    out.push_back({*t, *cam});
+  }
+  auto path = CameraPath::create(std::move(out));
+  if (!path) return Error{"camera." + path.error().message};
+  scene.cameraPath = std::move(path).value();
+  return Ok{};
+}
+
+Status parseRender(const Json& doc, Scene& scene) {
+  if (!doc.contains("render")) return Ok{};
+  const Json& r = doc["render"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(r, "render"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(r, "render", {"size", "frames", "fps"}));
+  if (r.contains("size")) {
+    const Json& s = r["size"];
+    if (!s.is_array() || s.size() != 2) return Error{"render.size: expected [width, height]"};
+    VANTAGE_TRY(w, json::toUint(s[0], "render.size[0]", 8192));
+    VANTAGE_TRY(h, json::toUint(s[1], "render.size[1]", 8192));
+    if (*w < 16 || *h < 16) return Error{"render.size: each side in [16, 8192]"};
+    scene.width = *w;
+    scene.height = *h;
+  }
+  if (r.contains("frames")) {
+    VANTAGE_TRY(f, json::toUint(r["frames"], "render.frames", 100000));
+    if (*f == 0) return Error{"render.frames: must be >= 1"};
+    scene.frames = *f;
+  }
+  if (r.contains("fps")) {
+    VANTAGE_TRY(f, json::toFloat(r["fps"], "render.fps"));
+    if (*f <= 0.0f || *f > 1000.0f) return Error{"render.fps: must be in (0, 1000]"};
+    scene.fps = *f;
+  }
+  return Ok{};
+}
+
+}  // namespace
+
+GlobalCamera Scene::camera(float t) const {
+  const ViewCamera c = cameraPath.evaluate(t);
+  GlobalCamera g;
+  g.position = c.position();
+  g.lookAt = c.lookAt;
+  g.fovYDegrees = fovYDegrees;
+  g.nearPlane = nearPlane;
+  g.farPlane = farPlane;
+  g.time = t;
+  return g;
+}
+
+bool looksLikeScene(const std::string& path) {
+  auto bytes = readFile(path);
+  if (!bytes || bytes->size() > (64u << 20)) return false;
+  auto doc = json::parse(std::string(bytes->begin(), bytes->end()), path);
+  return doc && doc->is_object() && doc->value("format", Json()) == "vantage-scene";
+}
+
+Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options) {
+  VANTAGE_TRY(bytes, readFile(path));
+  if (bytes->empty()) return Error{path + ": empty file"};
+  if (bytes->size() > (64u << 20)) return Error{path + ": larger than 64 MiB"};
+  VANTAGE_TRY(doc, json::parse(std::string(bytes->begin(), bytes->end()), path));
+  auto fail = [&](const Error& e) { return Error{path + ": " + e.message}; };
+  if (auto st = json::requireObject(*doc, ""); !st) return fail(st.error());
+  if (auto st = json::checkKeys(*doc, "", {"$schema", "format", "version", "archetypes", "crowd",
+                                           "camera", "render"});
+      !st)
+    return fail(st.error());
+  if (doc->value("format", Json()) != "vantage-scene") return fail(Error{"format: must be \"vantage-scene\""});
+  if (doc->value("version", Json()) != 1) return fail(Error{"version: must be 1"});
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  const std::string root = options.assetRoot.empty() ? folder : options.assetRoot;
+  Scene scene;
+  std::map<std::string, std::uint32_t> names;
+  auto archetypes = parseArchetypes(*doc, folder, root, names);
+  if (!archetypes) return fail(archetypes.error());
+  scene.crowd.archetypes = std::move(archetypes).value();
+  if (auto st = parseCrowd(*doc, scene.layout); !st) return fail(st.error());
+  if (auto st = parseCamera(*doc, scene); !st) return fail(st.error());
+  if (auto st = parseRender(*doc, scene); !st) return fail(st.error());
+  if (options.characters) scene.layout.characters = options.characters;
+  fillStadiumGrid(scene.crowd, scene.layout);
+  return scene;
+}
+
+}  // namespace vantage

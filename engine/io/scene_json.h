@@ -1,0 +1,40 @@
+// Crowd scenes as JSON files (docs/SCENE.md, schema docs/scene.schema.json): the archetypes'
+// view spaces, the crowd layout and path mapping, the global camera's keyframes and render
+// settings. Referenced files resolve relative to the scene and stay inside its folder (or
+// --asset-root). Errors: "FILE: JSON.PATH: problem".
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "crowd/crowd.h"
+#include "crowd/scenes.h"
+#include "viewspace/camera_path.h"
+
+namespace vantage {
+
+struct Scene {
+  Crowd crowd;                  // archetypes loaded, instances laid out
+  StadiumGridOptions layout;    // what laid them out
+  CameraPath cameraPath;        // the global camera: look-at, direction, distance over time
+  float fovYDegrees = 60.0f, nearPlane = 0.5f, farPlane = 400.0f;
+  std::uint32_t width = 1280, height = 720, frames = 240;
+  float fps = 30.0f;
+
+  // The global camera at runtime t.
+  GlobalCamera camera(float t) const;
+  float duration() const { return cameraPath.endTime() - cameraPath.startTime(); }
+};
+
+struct SceneLoadOptions {
+  std::string assetRoot;              // "" = the scene file's folder
+  std::uint32_t characters = 0;       // > 0 overrides crowd.characters
+};
+
+Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options = {});
+
+// True if the file is JSON whose "format" is "vantage-scene" (cheap check for CLI dispatch).
+bool looksLikeScene(const std::string& path);
+
+}  // namespace vantage
