@@ -126,6 +126,33 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   return pipeline;
 }
 
+DescriptorWriter& DescriptorWriter::buffer(const Buffer& b, VkDescriptorType type) {
+  buffers.push_back({b.handle(), 0, VK_WHOLE_SIZE});
+  bindings.emplace_back(type, buffers.size() - 1);
+  return *this;
+}
+
+DescriptorWriter& DescriptorWriter::sampled(VkSampler sampler, VkImageView view) {
+  images.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  bindings.emplace_back(VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images.size() - 1);
+  return *this;
+}
+
+void DescriptorWriter::write(VkDevice device) const {
+  std::vector<VkWriteDescriptorSet> writes(bindings.size());
+  for (std::uint32_t i = 0; i < bindings.size(); ++i) {
+    const auto [type, index] = bindings[i];
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set;
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = type;
+    if (type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) writes[i].pImageInfo = &images[index];
+    else writes[i].pBufferInfo = &buffers[index];
+  }
+  vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
 void PipelineSet::destroy() {
   if (!device) return;
   vkDestroyPipeline(device, pipeline, nullptr);

@@ -5,8 +5,12 @@
 #include <cstdint>
 #include <initializer_list>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "gpu/resources.h"
 
 namespace vantage::gpu {
 
@@ -37,6 +41,20 @@ struct GraphicsPipelineDesc {
 };
 // Triangle lists, dynamic viewport/scissor, depth test LESS with writes, dynamic rendering.
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);
+
+// Writes a descriptor set's bindings 0, 1, 2, ... in the order they are added (whole buffers).
+struct DescriptorWriter {
+  VkDescriptorSet set;
+  std::vector<VkDescriptorBufferInfo> buffers;
+  std::vector<VkDescriptorImageInfo> images;
+  std::vector<std::pair<VkDescriptorType, std::size_t>> bindings;  // type, index in its vector
+
+  DescriptorWriter& ubo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER); }
+  DescriptorWriter& ssbo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER); }
+  DescriptorWriter& buffer(const Buffer& b, VkDescriptorType type);
+  DescriptorWriter& sampled(VkSampler sampler, VkImageView view);  // shader-read-only layout
+  void write(VkDevice device) const;
+};
 
 // A descriptor set layout, pipeline layout and pipeline destroyed together.
 struct PipelineSet {

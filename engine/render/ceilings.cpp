@@ -39,17 +39,7 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
   ai.pSetLayouts = &p.setLayout;
   VkDescriptorSet set;
   VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
-  const VkDescriptorBufferInfo infos[2] = {{src.handle(), 0, VK_WHOLE_SIZE}, {dst.handle(), 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[2];
-  for (std::uint32_t i = 0; i < 2; ++i) {
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set;
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  vkUpdateDescriptorSets(dev, 2, writes, 0, nullptr);
+  gpu::DescriptorWriter{set}.ssbo(src).ssbo(dst).write(dev);
   ctx.submitAndWait([&](VkCommandBuffer cb) {
     vkCmdFillBuffer(cb, src.handle(), 0, VK_WHOLE_SIZE, 0x5A5A5A5Au);
     // The fill lands before the copies read it (and before later submissions).

@@ -349,35 +349,6 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   impostor_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 }
 
-namespace {
-
-struct SetWriter {
-  VkDescriptorSet set;
-  std::vector<VkDescriptorBufferInfo> infos;
-  std::vector<VkDescriptorType> types;
-  SetWriter& ubo(const Buffer& b) { return add(b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER); }
-  SetWriter& ssbo(const Buffer& b) { return add(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER); }
-  SetWriter& add(const Buffer& b, VkDescriptorType t) {
-    infos.push_back({b.handle(), 0, VK_WHOLE_SIZE});
-    types.push_back(t);
-    return *this;
-  }
-  void write(VkDevice dev) {
-    std::vector<VkWriteDescriptorSet> writes(infos.size());
-    for (std::uint32_t i = 0; i < infos.size(); ++i) {
-      writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      writes[i].dstSet = set;
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = types[i];
-      writes[i].pBufferInfo = &infos[i];
-    }
-    vkUpdateDescriptorSets(dev, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
-  }
-};
-
-}  // namespace
-
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
   // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor) plus the
@@ -406,40 +377,23 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     sets_.push_back({sets[0], sets[1], sets[2], sets[3], sets[4], sets[5],
                      atlas_ ? sets[6] : VK_NULL_HANDLE});
     const Buffer& frame = frames_.back();
-    SetWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
+    gpu::DescriptorWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
-    SetWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
+    gpu::DescriptorWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
-    SetWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
+    gpu::DescriptorWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
         .ssbo(palettes_).ssbo(slots_).write(dev);
-    SetWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
+    gpu::DescriptorWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
         .write(dev);
-    SetWriter{sets[4]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
+    gpu::DescriptorWriter{sets[4]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
         .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
-    SetWriter{sets[5]}.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_).write(dev);
-    if (atlas_) {
-      SetWriter{sets[6]}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_).ssbo(keyViews_)
-          .ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_).write(dev);
-      const VkDescriptorImageInfo image{atlasSampler_, atlas_->image.view(),
-                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      w.dstSet = sets[6];
-      w.dstBinding = 8;
-      w.descriptorCount = 1;
-      w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-      w.pImageInfo = &image;
-      vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
-      const VkDescriptorBufferInfo rowsInfo{impostorRows_.handle(), 0, VK_WHOLE_SIZE};
-      VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      wr.dstSet = sets[6];
-      wr.dstBinding = 9;
-      wr.descriptorCount = 1;
-      wr.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      wr.pBufferInfo = &rowsInfo;
-      vkUpdateDescriptorSets(dev, 1, &wr, 0, nullptr);
-    }
+    gpu::DescriptorWriter{sets[5]}.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_).write(dev);
+    if (atlas_)
+      gpu::DescriptorWriter{sets[6]}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_).ssbo(keyViews_)
+          .ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_)
+          .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorRows_).write(dev);
   }
 }
 
@@ -615,7 +569,7 @@ std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
       ai.pSetLayouts = &draw_.setLayout;
       VkDescriptorSet set;
       VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
-      SetWriter{set}.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i])
+      gpu::DescriptorWriter{set}.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i])
           .ssbo(naivePalettes_[i]).write(ctx_.device());
       naiveSets_.push_back(set);
     }
