@@ -12,4 +12,6 @@ V=demos/viewspaces
 build/tools/vantage render $V/sphere_1a.json --camera 2.2,1.4,2.2 --out out/view_dependent_pose.png
 build/tools/vantage bench demos/mexican_wave/scene.json --frames 10 --no-naive \
   --png out/crowd.png --json out/crowd_bench.json >/dev/null
-echo "wrote out/cesium_man.png, out/robot_wave.png, out/view_dependent_pose.png, out/crowd.png (+ out/crowd_bench.json)"
+build/tools/vantage render demos/mexican_wave/scene.json --frames 240 --size 960x540 --out out/wave.mp4
+echo "wrote out/wave.mp4 (the Mexican wave, 10,000 characters) and out/{cesium_man,robot_wave,view_dependent_pose,crowd}.png"
+

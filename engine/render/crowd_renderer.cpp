@@ -260,7 +260,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
-  buckets_ = Buffer(ctx_, recordBytes, kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  buckets_ = Buffer(ctx_, recordBytes,
+                    kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                     MemoryDomain::kDevice);
   draws_ = Buffer(ctx_, recordBytes,
                   kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -364,6 +365,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
+    countsReadback_.emplace_back(ctx_, sizeof(gpu::CrowdCountersGpu) + bucketCount_ * sizeof(gpu::DrawCommandGpu),
+                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kReadback);
     const VkDescriptorSetLayout layouts[] = {cull_.setLayout, finalize_.setLayout,
                                              blend_.setLayout, draw_.setLayout,
                                              skin_.setLayout, drawSkinned_.setLayout,
@@ -494,6 +497,13 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_PIPELINE_STAGE_2_COPY_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT |
                          VK_ACCESS_2_TRANSFER_READ_BIT);
+  // This frame's counts for the host (frameCounts), visible once the slot's fence is waited on.
+  const VkBufferCopy counters{0, 0, sizeof(gpu::CrowdCountersGpu)};
+  vkCmdCopyBuffer(cb, counters_.handle(), countsReadback_[slot].handle(), 1, &counters);
+  const VkBufferCopy records{0, sizeof(gpu::CrowdCountersGpu), bucketCount_ * sizeof(gpu::DrawCommandGpu)};
+  vkCmdCopyBuffer(cb, buckets_.handle(), countsReadback_[slot].handle(), 1, &records);
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
@@ -539,6 +549,22 @@ bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
   out->blend = double(t[3] - t[2]) * ms;
   out->draw = double(t[4] - t[3]) * ms;
   return true;
+}
+
+CrowdRenderer::FrameCounts CrowdRenderer::frameCounts(std::uint32_t slot) {
+  countsReadback_[slot].invalidate();
+  const auto* bytes = static_cast<const std::uint8_t*>(countsReadback_[slot].mapped());
+  gpu::CrowdCountersGpu c;
+  std::memcpy(&c, bytes, sizeof c);
+  FrameCounts out;
+  out.visible = c.visible.x;
+  out.perBucket.resize(bucketCount_);
+  for (std::uint32_t b = 0; b < bucketCount_; ++b) {
+    gpu::DrawCommandGpu d;
+    std::memcpy(&d, bytes + sizeof c + b * sizeof d, sizeof d);
+    out.perBucket[b] = d.instanceCount;
+  }
+  return out;
 }
 
 std::uint64_t CrowdRenderer::memoryBytes() const {

@@ -102,6 +102,14 @@ class CrowdRenderer {
   };
   bool passTimes(std::uint32_t slot, PassTimes* out) const;
 
+  // Counts of the frame last recorded in `slot`, copied to host memory by that frame: visible
+  // characters and characters per (archetype, LOD) bucket. Valid once that frame has retired.
+  struct FrameCounts {
+    std::uint32_t visible = 0;
+    std::vector<std::uint32_t> perBucket;  // bucket = archetype * VANTAGE_MAX_LODS + lod
+  };
+  FrameCounts frameCounts(std::uint32_t slot);
+
   // Bytes of device memory the renderer allocated (buffers; the naive path's included).
   std::uint64_t memoryBytes() const;
 
@@ -135,6 +143,7 @@ class CrowdRenderer {
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   std::vector<gpu::Buffer> frames_;  // per frame in flight
+  std::vector<gpu::Buffer> countsReadback_;  // per frame in flight: counters + bucket records
   std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
   std::vector<VkDescriptorSet> naiveSets_;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 5 per frame slot

@@ -97,6 +97,22 @@ for r in d["results"]:
 assert [r["characters"] for r in d["results"]] == [40, 80]
 PY
     [ "$(wc -l <"$work/bench.csv")" -eq 3 ] || fail "bench CSV should have a header and 2 rows" ;;
+  scene_frames)
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    expect 0 'wrote' "" -- render "$scene" --frames 3 --size 96x64 --out "$work/frames" --validation
+    [ -f "$work/frames/frame_0000.png" ] && [ -f "$work/frames/frame_0002.png" ] || fail "frames missing"
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["frame_ms"])==3 and len(d["visible"])==3 and set(d["lod_histogram"])=={"0","1","2"}' \
+      "$work/frames/stats.json" || fail "stats.json is wrong" ;;
+  scene_mp4)
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    expect 0 'wrote' "" -- render "$scene" --frames 6 --size 128x72 --out "$work/wave.mp4"
+    [ "$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/wave.mp4")" = 6 ] ||
+      fail "the MP4 does not hold 6 frames" ;;
+  scene_bad)
+    f=$data/bad/viewspace_zero_direction.json
+    { printf '{"format": "vantage-scene", "version": 1, "archetypes": [{"name": "a", "viewSpace": "nope.json"}], '
+      printf '"crowd": {}, "camera": {"keys": []}}'; } >"$work/scene.json"
+    expect 1 'archetypes\[0\]\.viewSpace' "$work/scene.json" -- render "$work/scene.json" --out "$work/x.mp4" ;;
   bench_bad_count) expect 2 '' "" -- bench x.json --characters 0 ;;
   view_xvfb)
     # A real window on a virtual X server: 40 frames with a resize at frame 10, validation on.

@@ -17,6 +17,7 @@
 #include "gpu/context.h"
 #include "gpu/image_io.h"
 #include "gpu/swapchain.h"
+#include "io/scene_json.h"
 #include "io/viewspace_json.h"
 #include "render/character_renderer.h"
 #include "render/target.h"
@@ -194,15 +195,22 @@ bool isJson(const std::string& path) {
 
 }  // namespace
 
+int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, const std::string& out);
+
 int runRender(int argc, char** argv) {
   auto args = parse(argc, argv, 2,
                     {"--out", "--clip", "--time", "--size", "--device", "--camera", "--look-at",
-                     "--asset-root"},
+                     "--asset-root", "--frames"},
                     {"--validation"});
   if (!args) return usageError("render", args.error().message);
   if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
   auto out = args->get("--out");
   if (!out) return usageError("render", "--out OUT.png is required");
+  if (looksLikeScene(args->positional[0])) {  // a crowd scene: frames along its camera path
+    auto ctx = makeContext(*args, false);
+    if (!ctx) return inputError(ctx.error());
+    return renderScene(*args, args->positional[0], **ctx, *out);
+  }
   Size size{1024, 1024};
   if (auto s = args->get("--size")) {
     auto v = parseSize("--size", *s);
