@@ -30,6 +30,8 @@ class OffscreenTarget {
   void begin(VkCommandBuffer cb, const glm::vec4& clearColor);
   // Ends rendering and copies the colour image into the readback buffer.
   void endAndCopy(VkCommandBuffer cb);
+  // Ends rendering without a copy (benchmarks: the frame is drawn, not read back).
+  void end(VkCommandBuffer cb) { vkCmdEndRendering(cb); }
   // RGBA8 pixels, row 0 at the top. Valid after the command buffer from endAndCopy has retired.
   std::vector<std::uint8_t> pixels();
 

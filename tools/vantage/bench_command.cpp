@@ -160,6 +160,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   const glm::vec4 sky(0.42f, 0.50f, 0.60f, 1.0f);
   float t = 0.0f;
   std::vector<render::CrowdRenderer::PassTimes> passes;
+  bool copyPixels = false;
   auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
     render::CrowdRenderer::PassTimes p;
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
@@ -168,7 +169,9 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
     renderer.recordCompute(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
     renderer.recordDraw(slot.cmd, slot.index);
-    targets[slot.index]->endAndCopy(slot.cmd);
+    // Frames are drawn, not read back; the copy is made only for --png.
+    if (copyPixels) targets[slot.index]->endAndCopy(slot.cmd);
+    else targets[slot.index]->end(slot.cmd);
   };
   if (firstFrameMs) {  // startup: process start to the first finished frame
     gpu::FrameSlot& slot = ring.begin();
@@ -197,8 +200,14 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
   for (const auto& d : rb.impostorDraws) r.triangles += d.vertexCount / 3;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
-  if (!o.png.empty() && count == o.counts.back()) {
-    auto px = targets[0]->pixels();
+  if (!o.png.empty() && count == o.counts.back()) {  // one more frame, read back
+    copyPixels = true;
+    gpu::FrameSlot& slot = ring.begin();
+    crowdFrame(slot, 0);
+    ring.submit(slot);
+    ring.waitAll();
+    copyPixels = false;
+    auto px = targets[slot.index]->pixels();
     if (auto st = gpu::writePng(o.png, extent.width, extent.height, px); !st)
       VANTAGE_WARN("%s", st.error().message.c_str());
   }
@@ -206,7 +215,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   const auto ceiling = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
     targets[slot.index]->begin(slot.cmd, sky);
     renderer.recordDraw(slot.cmd, slot.index, false);
-    targets[slot.index]->endAndCopy(slot.cmd);
+    targets[slot.index]->end(slot.cmd);
   }, std::max(5u, o.frames / 3), false);
   r.ceilingMs = percentile(ceiling, 0.5);
   if (o.naive) {
@@ -215,7 +224,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
       renderer.update(slot.index, cam, extent, {});
       targets[slot.index]->begin(slot.cmd, sky);
       renderer.recordNaive(slot.cmd, slot.index, cam, extent);
-      targets[slot.index]->endAndCopy(slot.cmd);
+      targets[slot.index]->end(slot.cmd);
     }, std::max(3u, o.frames / 5), false);
     r.naiveMs = percentile(naive, 0.5);
   }
