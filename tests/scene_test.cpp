@@ -1,5 +1,6 @@
 // Scene files: the shipped Mexican-wave scene loads and lays out its crowd; bad scenes get an
 // error naming the file and the JSON path.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -19,6 +20,15 @@ TEST(SceneFile, MexicanWaveLoads) {
   EXPECT_EQ(scene->crowd.archetypes.size(), 3u);
   EXPECT_EQ(scene->crowd.instances.size(), 10000u);
   EXPECT_EQ(scene->crowd.instances[5].mapping, MappingKind::kWave);
+  // Placed by ray casts on the stands: every character stands on a tread (height a multiple of
+  // the row rise) and faces the pitch.
+  ASSERT_TRUE(scene->hasStadium);
+  for (const Instance& in : scene->crowd.instances) {
+    const float rows = in.position.y / scene->stadiumOptions.rowRise;
+    EXPECT_NEAR(rows, std::round(rows), 1e-3f);
+    const glm::vec2 facing(std::sin(in.yaw), std::cos(in.yaw));
+    EXPECT_LT(glm::dot(facing, glm::vec2(in.position.x, in.position.z)), 0.0f);
+  }
   EXPECT_GT(scene->duration(), 0.0f);
   // The crest stands in front of the look-at: the character nearest the look-at direction gets
   // the middle of its wave path (the crest key view).
@@ -87,10 +97,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"EscapingViewSpace", "\"wave_red.json\"", "\"../viewspaces/sphere_1a.json\"", "outside"},
         BadScene{"WaveWidthOutOfRange", "\"width\": 1.2", "\"width\": -3", "crowd.mapping.width: must be in"},
         BadScene{"UnknownMapping", "\"kind\": \"wave\"", "\"kind\": \"tsunami\"", "crowd.mapping.kind"},
-        BadScene{"OneCameraKey", "{\"time\": 4,", "{\"unused\": 4,", "camera.keys[1].unused: unknown key"},
+        BadScene{"UnknownCameraKeyField", "\"time\": 4,", "\"unused\": 4,", "camera.keys[1].unused: unknown key"},
         BadScene{"TooManyCharacters", "\"characters\": 10000", "\"characters\": 9000000", "crowd.characters"},
         BadScene{"DuplicateName", "\"name\": \"red\"", "\"name\": \"blue\"", "used twice"},
-        BadScene{"NearAfterFar", "\"near\": 0.5", "\"near\": 500", "near < far"}),
+        BadScene{"NearAfterFar", "\"near\": 0.5", "\"near\": 500", "near < far"},
+        BadScene{"MoreCharactersThanSeats", "\"characters\": 10000", "\"characters\": 200000", "seats"},
+        BadScene{"StadiumNoRayHits", "\"rows\": 40", "\"rows\": 40, \"file\": \"humanoid_blue.glb\"",
+                 "no seat ray hits the stadium"},
+        BadScene{"StadiumRowsOutOfRange", "\"rows\": 40", "\"rows\": 0", "stadium.rows"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {

@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <map>
 
+#include "asset/gltf_import.h"
 #include "core/file.h"
+#include "crowd/placement.h"
 #include "io/json_read.h"
 #include "io/viewspace_json.h"
 
@@ -47,14 +49,43 @@ Result<std::vector<Archetype>> parseArchetypes(const Json& doc, const std::strin
   return out;
 }
 
+Status parseStadium(const Json& doc, const std::string& folder, const std::string& root, Scene& scene) {
+  if (!doc.contains("stadium")) return Ok{};
+  const Json& s = doc["stadium"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(s, "stadium"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(s, "stadium", {"rows", "file"}));
+  StadiumOptions& o = scene.stadiumOptions;
+  o.innerRadiusX = scene.layout.innerRadiusX;
+  o.innerRadiusZ = scene.layout.innerRadiusZ;
+  o.rowDepth = scene.layout.rowDepth;
+  o.rowRise = scene.layout.rowRise;
+  o.seatWidth = scene.layout.seatWidth;
+  if (s.contains("rows")) {
+    VANTAGE_TRY(r, json::toUint(s["rows"], "stadium.rows", 2000));
+    o.rows = *r;
+  }
+  VANTAGE_RETURN_IF_ERROR(validateStadium(o));
+  if (s.contains("file")) {  // the user's own stands: seats found by the same ray casts
+    VANTAGE_TRY(file, json::toString(s["file"], "stadium.file"));
+    VANTAGE_TRY(resolved, resolveWithin(root, folder, *file));
+    auto c = importGltf(*resolved, {false});
+    if (!c) return Error{"stadium.file: " + c.error().message};
+    scene.stadium = std::move(c).value();
+  } else {
+    scene.stadium = buildStadium(o);
+  }
+  scene.hasStadium = true;
+  return Ok{};
+}
+
 Status parseCrowd(const Json& doc, StadiumGridOptions& o) {
   if (!doc.contains("crowd")) return Error{"crowd: required"};
   const Json& c = doc["crowd"];
   VANTAGE_RETURN_IF_ERROR(json::requireObject(c, "crowd"));
   VANTAGE_RETURN_IF_ERROR(json::checkKeys(c, "crowd", {"layout", "characters", "innerRadius", "rowDepth",
                                                        "rowRise", "seatWidth", "seed", "mapping"}));
-  if (c.contains("layout") && c["layout"] != "stadiumGrid")
-    return Error{"crowd.layout: must be \"stadiumGrid\" (the only layout so far)"};
+  if (c.contains("layout") && c["layout"] != "stadiumGrid" && c["layout"] != "stadium")
+    return Error{"crowd.layout: must be \"stadium\" (seats on the stands) or \"stadiumGrid\""};
   if (c.contains("characters")) {
     VANTAGE_TRY(n, json::toUint(c["characters"], "crowd.characters", kMaxCharacters));
     if (*n == 0) return Error{"crowd.characters: must be >= 1"};
@@ -189,6 +220,27 @@ GlobalCamera Scene::camera(float t) const {
   return g;
 }
 
+Status layoutCrowd(Scene& scene, std::uint32_t characters) {
+  scene.layout.characters = characters;
+  if (!scene.hasStadium) {
+    fillStadiumGrid(scene.crowd, scene.layout);
+    return Ok{};
+  }
+  VANTAGE_TRY(seats, placeOnStadium(scene.stadium, seatCandidates(scene.stadiumOptions)));
+  if (seats->size() < characters)
+    return Error{"crowd.characters: " + std::to_string(characters) + " characters but the stadium has " +
+                 std::to_string(seats->size()) + " seats (add stadium.rows)"};
+  // Take seats evenly over the whole bowl, then the same variety as the grid.
+  StadiumGridOptions grid = scene.layout;
+  fillStadiumGrid(scene.crowd, grid);  // tint, scale, phase, mapping per instance
+  for (std::uint32_t i = 0; i < characters; ++i) {
+    const Seat& s = (*seats)[std::size_t(std::uint64_t(i) * seats->size() / characters)];
+    scene.crowd.instances[i].position = s.position;
+    scene.crowd.instances[i].yaw = s.yaw;
+  }
+  return Ok{};
+}
+
 bool looksLikeScene(const std::string& path) {
   auto bytes = readFile(path);
   if (!bytes || bytes->size() > (64u << 20)) return false;
@@ -204,7 +256,7 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
   auto fail = [&](const Error& e) { return Error{path + ": " + e.message}; };
   if (auto st = json::requireObject(*doc, ""); !st) return fail(st.error());
   if (auto st = json::checkKeys(*doc, "", {"$schema", "format", "version", "archetypes", "crowd",
-                                           "camera", "render"});
+                                           "stadium", "camera", "render"});
       !st)
     return fail(st.error());
   if (doc->value("format", Json()) != "vantage-scene") return fail(Error{"format: must be \"vantage-scene\""});
@@ -217,10 +269,14 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
   if (!archetypes) return fail(archetypes.error());
   scene.crowd.archetypes = std::move(archetypes).value();
   if (auto st = parseCrowd(*doc, scene.layout); !st) return fail(st.error());
+  const bool stadiumLayout = (*doc)["crowd"].value("layout", Json("stadiumGrid")) == "stadium";
+  if (stadiumLayout && !doc->contains("stadium"))
+    return fail(Error{"stadium: required by crowd.layout \"stadium\""});
+  if (auto st = parseStadium(*doc, folder, root, scene); !st) return fail(st.error());
   if (auto st = parseCamera(*doc, scene); !st) return fail(st.error());
   if (auto st = parseRender(*doc, scene); !st) return fail(st.error());
-  if (options.characters) scene.layout.characters = options.characters;
-  fillStadiumGrid(scene.crowd, scene.layout);
+  if (auto st = layoutCrowd(scene, options.characters ? options.characters : scene.layout.characters); !st)
+    return fail(st.error());
   return scene;
 }
 

@@ -10,13 +10,19 @@
 #include "core/result.h"
 #include "crowd/crowd.h"
 #include "crowd/scenes.h"
+#include "crowd/stadium.h"
 #include "viewspace/camera_path.h"
 
 namespace vantage {
 
 struct Scene {
   Crowd crowd;                  // archetypes loaded, instances laid out
-  StadiumGridOptions layout;    // what laid them out
+  StadiumGridOptions layout;    // what laid them out (the grid, or the stadium's rows)
+  // "stadium" layout: the stands the crowd sits on (procedural or the scene's own glTF), drawn
+  // with the crowd; the crowd was placed by ray casts onto it.
+  bool hasStadium = false;
+  Character stadium;
+  StadiumOptions stadiumOptions;
   CameraPath cameraPath;        // the global camera: look-at, direction, distance over time
   float fovYDegrees = 60.0f, nearPlane = 0.5f, farPlane = 400.0f;
   std::uint32_t width = 1280, height = 720, frames = 240;
@@ -33,6 +39,10 @@ struct SceneLoadOptions {
 };
 
 Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options = {});
+
+// Lays out `characters` instances again (the grid, or seats on the stadium by ray casts).
+// Errors: more characters than seats, no seat ray hits the stadium.
+Status layoutCrowd(Scene& scene, std::uint32_t characters);
 
 // True if the file is JSON whose "format" is "vantage-scene" (cheap check for CLI dispatch).
 bool looksLikeScene(const std::string& path);

@@ -25,6 +25,7 @@
 #include "render/ceilings.h"
 #include "render/crowd_renderer.h"
 #include "render/target.h"
+#include "stands.h"
 
 namespace vantage::cli {
 namespace {
@@ -134,8 +135,9 @@ std::vector<double> runFrames(gpu::FrameRing& ring, const BenchOptions& o, Recor
 // scene file, or the synthetic stadium and its circling camera).
 struct BenchScene {
   std::vector<Archetype> archetypes;
-  StadiumGridOptions layout;
+  std::function<Status(Crowd&, std::uint32_t)> layout;  // places `count` instances
   std::function<GlobalCamera(float)> camera;
+  const Character* stadium = nullptr;  // drawn with the crowd when set
 };
 
 BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t count,
@@ -145,9 +147,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   r.characters = count;
   Crowd crowd;
   crowd.archetypes = scene.archetypes;
-  StadiumGridOptions grid = scene.layout;
-  grid.characters = count;
-  fillStadiumGrid(crowd, grid);
+  if (auto st = scene.layout(crowd, count); !st) VANTAGE_WARN("%s", st.error().message.c_str());
   const VkExtent2D extent{o.size.width, o.size.height};
   gpu::FrameRing ring(gpu);
   render::CrowdRenderOptions ro;
@@ -161,13 +161,18 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   float t = 0.0f;
   std::vector<render::CrowdRenderer::PassTimes> passes;
   bool copyPixels = false;
+  std::unique_ptr<Stands> stands;
+  if (scene.stadium) stands = std::make_unique<Stands>(gpu, *scene.stadium, ring.size());
   auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
     render::CrowdRenderer::PassTimes p;
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
-    renderer.update(slot.index, scene.camera(t), extent, {});
+    const GlobalCamera cam = scene.camera(t);
+    renderer.update(slot.index, cam, extent, {});
     t += 1.0f / 30.0f;
     renderer.recordCompute(slot.cmd, slot.index);
+    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
     targets[slot.index]->begin(slot.cmd, sky);
+    if (stands) stands->draw(slot.cmd, slot.index);
     renderer.recordDraw(slot.cmd, slot.index);
     // Frames are drawn, not read back; the copy is made only for --png.
     if (copyPixels) targets[slot.index]->endAndCopy(slot.cmd);
@@ -271,9 +276,15 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     if (!s) return std::fprintf(stderr, "error: %s\n", s.error().message.c_str()), kExitBadInput;
     loadedScene = std::move(s).value();
     scene.archetypes = loadedScene->crowd.archetypes;
-    scene.layout = loadedScene->layout;
-    const Scene* sc = &*loadedScene;
+    Scene* sc = &*loadedScene;
+    scene.layout = [sc](Crowd& crowd, std::uint32_t count) -> Status {
+      VANTAGE_RETURN_IF_ERROR(layoutCrowd(*sc, count));
+      crowd.instances = sc->crowd.instances;
+      crowd.waveCenter = sc->crowd.waveCenter;
+      return Ok{};
+    };
     scene.camera = [sc](float t) { return sc->camera(std::fmod(t, std::max(sc->duration(), 1e-3f))); };
+    if (sc->hasStadium) scene.stadium = &sc->stadium;
     if (!args->get("--characters")) options->counts = {loadedScene->layout.characters};
   } else {
     std::stringstream ss(args->positional[0]);
@@ -286,7 +297,13 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
       if (!a) return std::fprintf(stderr, "error: %s: %s\n", file.c_str(), a.error().message.c_str()), kExitBadInput;
       scene.archetypes.push_back(std::move(a).value());
     }
-    scene.camera = [layout = scene.layout](float t) { return stadiumCamera(layout, t); };
+    scene.layout = [](Crowd& crowd, std::uint32_t count) -> Status {
+      StadiumGridOptions grid;
+      grid.characters = count;
+      fillStadiumGrid(crowd, grid);
+      return Ok{};
+    };
+    scene.camera = [](float t) { return stadiumCamera(StadiumGridOptions{}, t); };
   }
   const std::vector<Archetype>& archetypes = scene.archetypes;
 

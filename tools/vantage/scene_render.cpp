@@ -17,6 +17,7 @@
 #include "io/scene_json.h"
 #include "render/crowd_renderer.h"
 #include "render/target.h"
+#include "stands.h"
 
 namespace vantage::cli {
 namespace {
@@ -118,6 +119,8 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
+  std::unique_ptr<Stands> stands;
+  if (scene.hasStadium) stands = std::make_unique<Stands>(gpu, scene.stadium, ring.size());
   std::vector<std::int64_t> inSlot(ring.size(), -1);  // frame index last rendered in each slot
   std::vector<double> frameMs;
   std::vector<std::uint32_t> visible;
@@ -137,9 +140,12 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
     gpu::FrameSlot& slot = ring.begin();
     if (auto st = flush(slot.index); !st) return std::fprintf(stderr, "\nerror: %s\n", st.error().message.c_str()), kExitBadInput;
     const float t = scene.cameraPath.startTime() + float(f) / scene.fps;
-    renderer.update(slot.index, scene.camera(std::min(t, scene.cameraPath.endTime())), extent, {});
+    const GlobalCamera cam = scene.camera(std::min(t, scene.cameraPath.endTime()));
+    renderer.update(slot.index, cam, extent, {});
     renderer.recordCompute(slot.cmd, slot.index);
+    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
     targets[slot.index]->begin(slot.cmd, sky);
+    if (stands) stands->draw(slot.cmd, slot.index);
     renderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
     ring.submit(slot);

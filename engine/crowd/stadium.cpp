@@ -1,0 +1,86 @@
+#include "crowd/stadium.h"
+
+#include <cmath>
+#include <string>
+
+namespace vantage {
+namespace {
+
+constexpr float kTwoPi = 6.28318530718f;
+
+glm::vec3 onOval(float rx, float rz, float a, float y) { return {rx * std::sin(a), y, rz * std::cos(a)}; }
+
+}  // namespace
+
+Status validateStadium(const StadiumOptions& o) {
+  auto bad = [](const char* what, const char* range) { return Error{std::string("stadium.") + what + ": must be " + range}; };
+  if (o.rows < 1 || o.rows > 2000) return bad("rows", "in [1, 2000]");
+  if (!(o.innerRadiusX > 1.0f && o.innerRadiusX < 1e4f && o.innerRadiusZ > 1.0f && o.innerRadiusZ < 1e4f))
+    return bad("innerRadius", "in (1, 10000)");
+  if (!(o.rowDepth > 0.1f && o.rowDepth < 100.0f)) return bad("rowDepth", "in (0.1, 100)");
+  if (!(o.rowRise >= 0.0f && o.rowRise < 100.0f)) return bad("rowRise", "in [0, 100)");
+  if (!(o.seatWidth > 0.1f && o.seatWidth < 100.0f)) return bad("seatWidth", "in (0.1, 100)");
+  if (o.segments < 16 || o.segments > 4096) return bad("segments", "in [16, 4096]");
+  return Ok{};
+}
+
+Character buildStadium(const StadiumOptions& o) {
+  Character c;
+  c.sourcePath = "(procedural stadium)";
+  c.nodes.push_back(Node{"stadium", kNoIndex, Transform{}, 0});
+  c.palette.push_back({0, glm::mat4(1.0f)});
+  Material concrete;
+  concrete.name = "concrete";
+  concrete.baseColorFactor = glm::vec4(0.55f, 0.55f, 0.58f, 1.0f);
+  c.materials.push_back(concrete);
+  // Per row: a tread (horizontal ring) then a riser (vertical ring) up to the next row.
+  auto quadRing = [&](float rx0, float rz0, float y0, float rx1, float rz1, float y1, const glm::vec3& normalHint) {
+    const std::uint32_t base = std::uint32_t(c.vertices.size());
+    for (std::uint32_t s = 0; s <= o.segments; ++s) {
+      const float a = kTwoPi * float(s) / float(o.segments);
+      for (const glm::vec3& p : {onOval(rx0, rz0, a, y0), onOval(rx1, rz1, a, y1)}) {
+        Vertex v;
+        v.position = p;
+        // Treads face up; risers face the pitch (inward).
+        v.normal = normalHint.y > 0.5f ? glm::vec3(0, 1, 0)
+                                       : glm::normalize(-glm::vec3(std::sin(a) / rx0, 0.0f, std::cos(a) / rz0));
+        c.vertices.push_back(v);
+      }
+    }
+    for (std::uint32_t s = 0; s < o.segments; ++s) {
+      const std::uint32_t i = base + 2 * s;
+      // Winding: counter-clockwise seen from above (treads) or from the pitch (risers).
+      for (std::uint32_t k : {i, i + 2, i + 1, i + 1, i + 2, i + 3}) c.indices.push_back(k);
+    }
+  };
+  for (std::uint32_t r = 0; r < o.rows; ++r) {
+    const float rx = o.innerRadiusX + r * o.rowDepth, rz = o.innerRadiusZ + r * o.rowDepth;
+    const float y = r * o.rowRise;
+    quadRing(rx, rz, y, rx + o.rowDepth, rz + o.rowDepth, y, glm::vec3(0, 1, 0));
+    if (r + 1 < o.rows) quadRing(rx + o.rowDepth, rz + o.rowDepth, y, rx + o.rowDepth, rz + o.rowDepth, y + o.rowRise, glm::vec3(1, 0, 0));
+  }
+  Primitive p;
+  p.vertexCount = std::uint32_t(c.vertices.size());
+  p.indexCount = std::uint32_t(c.indices.size());
+  c.primitives.push_back(p);
+  return c;
+}
+
+std::vector<SeatCandidate> seatCandidates(const StadiumOptions& o) {
+  std::vector<SeatCandidate> out;
+  for (std::uint32_t r = 0; r < o.rows; ++r) {
+    // The seat line: a third into the tread, so the character stands clear of the riser behind.
+    const float rx = o.innerRadiusX + (r + 0.35f) * o.rowDepth, rz = o.innerRadiusZ + (r + 0.35f) * o.rowDepth;
+    const float h = (rx - rz) * (rx - rz) / ((rx + rz) * (rx + rz));
+    const float perimeter = 3.14159265f * (rx + rz) * (1.0f + 3.0f * h / (10.0f + std::sqrt(4.0f - 3.0f * h)));
+    const std::uint32_t seats = std::max<std::uint32_t>(8, std::uint32_t(perimeter / o.seatWidth));
+    for (std::uint32_t s = 0; s < seats; ++s) {
+      const float a = kTwoPi * (float(s) + 0.5f * float(r % 2)) / float(seats);
+      const glm::vec3 p = onOval(rx, rz, a, 0.0f);
+      out.push_back({p.x, p.z, std::atan2(-p.x, -p.z)});
+    }
+  }
+  return out;
+}
+
+}  // namespace vantage

@@ -1,0 +1,37 @@
+// A procedural stadium: an oval bowl of stepped seat rows around the origin (+Y up), as a static
+// mesh in the engine's Character form (one rigid node), plus where seats are: the crowd is placed
+// by casting rays down onto the stands (crowd/placement.h), so a user's own stadium mesh works
+// the same way.
+#pragma once
+
+#include <cstdint>
+
+#include "asset/character.h"
+#include "core/result.h"
+
+namespace vantage {
+
+struct StadiumOptions {
+  std::uint32_t rows = 40;
+  float innerRadiusX = 30.0f, innerRadiusZ = 20.0f;  // the first row's oval
+  float rowDepth = 1.0f;   // tread depth (metres)
+  float rowRise = 0.5f;    // riser height
+  float seatWidth = 0.8f;  // spacing along a row
+  std::uint32_t segments = 256;  // around the oval
+};
+
+Status validateStadium(const StadiumOptions& options);
+
+// The stands as a Character: one node, one rigid palette entry, one material (concrete grey),
+// triangles counter-clockwise seen from above/inside. Precondition: validateStadium succeeded.
+Character buildStadium(const StadiumOptions& options);
+
+// Seat candidates: (x, z) on each row's centre line, `seatWidth` apart, and the direction the
+// seat faces (toward the pitch). Rays cast down through them find the seat surfaces.
+struct SeatCandidate {
+  float x, z;
+  float yaw;  // rotation about +Y that turns +Z (a character's front) toward the pitch
+};
+std::vector<SeatCandidate> seatCandidates(const StadiumOptions& options);
+
+}  // namespace vantage
