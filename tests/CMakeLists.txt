@@ -36,7 +36,8 @@ add_test(NAME schema.viewspace_rejects_violation
                  ${VANTAGE_TEST_DATA_DIR}/bad/viewspace_schema_violation.json)
 add_test(NAME schema.scene_samples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
-                 ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/demos/mexican_wave/scene.json)
+                 ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/demos/mexican_wave/scene.json
+                 ${PROJECT_SOURCE_DIR}/demos/mexican_wave/rigid_scene.json)
 set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation schema.scene_samples
                      PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
@@ -53,7 +54,7 @@ foreach(case version render_png validate_ok missing_file empty_file truncated_gl
              joints_out_of_range skin_missing_node node_cycle uri_escape bad_size unknown_option
              unknown_clip pose_json pose_camera_at_lookat pose_barycentric_needs_sphere
              pose_bad_weights pose_bad_viewspace pose_asset_escape render_viewspace bench_smoke
-             bench_bad_count scene_frames scene_mp4 scene_bad)
+             bench_bad_count scene_frames scene_mp4 scene_bad scene_rigid)
   add_test(NAME cli.${case}
            COMMAND bash ${cli_script} ${case} $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

@@ -108,6 +108,9 @@ PY
     expect 0 'wrote' "" -- render "$scene" --frames 6 --size 128x72 --out "$work/wave.mp4"
     [ "$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/wave.mp4")" = 6 ] ||
       fail "the MP4 does not hold 6 frames" ;;
+  scene_rigid)
+    scene=$(dirname "$assets")/mexican_wave/rigid_scene.json
+    expect 0 'wrote' "" -- render "$scene" --frames 2 --size 96x64 --out "$work/rigid" --validation ;;
   scene_bad)
     f=$data/bad/viewspace_zero_direction.json
     { printf '{"format": "vantage-scene", "version": 1, "archetypes": [{"name": "a", "viewSpace": "nope.json"}], '
