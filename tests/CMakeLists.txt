@@ -84,6 +84,8 @@ if(NODE_EXECUTABLE AND EXISTS ${validator_dir}/node_modules/gltf-validator)
            COMMAND bash ${validator_dir}/check_humanoid.sh $<TARGET_FILE:vantage-humanoid>
                    ${NODE_EXECUTABLE} ${humanoid_work}/varied.gltf --height 1.2 --head-size 1.5
                    --limb-thickness 1.6 --leg-length 0.7 --shirt 0.6,0.1,0.05)
-  set_tests_properties(validator.humanoid_glb validator.humanoid_gltf
+  add_test(NAME validator.stadium_glb
+           COMMAND bash -c "mkdir -p ${humanoid_work} && $<TARGET_FILE:vantage> stadium --rows 12 --out ${humanoid_work}/stadium.glb && ${NODE_EXECUTABLE} ${validator_dir}/validate.js ${humanoid_work}/stadium.glb")
+  set_tests_properties(validator.humanoid_glb validator.humanoid_gltf validator.stadium_glb
                        PROPERTIES LABELS "cpu;validator" TIMEOUT 120)
 endif()

@@ -10,6 +10,7 @@ int runValidate(int argc, char** argv);
 int runView(int argc, char** argv);
 int runDevices(int argc, char** argv);
 int runPose(int argc, char** argv);
+int runStadium(int argc, char** argv);
 int runBench(int argc, char** argv, std::chrono::steady_clock::time_point processStart);
 
 }  // namespace vantage::cli

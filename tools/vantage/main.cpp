@@ -28,6 +28,8 @@ const char kUsage[] =
     "       [--json FILE] [--csv FILE] [--png FILE] [--no-naive] [-b] [-bw S] [-br S] [-bf FILE] [-bt]\n"
     "         the GPU crowd pipeline on a synthetic stadium of those archetypes: frame times,\n"
     "         GPU pass times, and naive / raster / bandwidth ratios measured in the same run\n"
+    "  stadium --out FILE.glb [--rows N] [--inner-radius X,Z] [--row-depth M] [--row-rise M]\n"
+    "         write the procedural stands as glTF (for a scene's stadium.file)\n"
     "  devices              list Vulkan devices\n"
     "  --version            print the version\n"
     "\n"
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
   if (command == "view") return runView(argc, argv);
   if (command == "devices") return runDevices(argc, argv);
   if (command == "pose") return runPose(argc, argv);
+  if (command == "stadium") return runStadium(argc, argv);
   if (command == "bench") return runBench(argc, argv, processStart);
   std::fprintf(stderr, "vantage: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return kExitUsage;
