@@ -17,7 +17,7 @@ struct StadiumOptions {
   float rowDepth = 1.0f;   // tread depth (metres)
   float rowRise = 0.5f;    // riser height
   float seatWidth = 0.8f;  // spacing along a row
-  std::uint32_t segments = 256;  // around the oval
+  std::uint32_t segments = 128;  // around the oval
 };
 
 Status validateStadium(const StadiumOptions& options);

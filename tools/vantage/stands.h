@@ -16,9 +16,9 @@ class Stands {
   Stands(gpu::Context& ctx, const Character& stadium, std::uint32_t framesInFlight)
       : renderer_(std::make_unique<render::CharacterRenderer>(ctx, stadium, render::kOffscreenColorFormat,
                                                               render::kDepthFormat, framesInFlight)),
-        palette_(stadium.palette.size(), glm::mat4(1.0f)) {}
+        palette_(stadium.palette.size(), glm::mat4(1.0f)), skinned_(framesInFlight, false) {}
 
-  // Outside rendering: constants for this frame and the (static) skinning pass.
+  // Outside rendering: constants for this frame; the static stands are skinned once per slot.
   void record(VkCommandBuffer cb, std::uint32_t slot, const GlobalCamera& camera, VkExtent2D extent) {
     render::Camera c;
     c.position = camera.position;
@@ -28,7 +28,8 @@ class Stands {
     c.farPlane = camera.farPlane;
     const float aspect = float(extent.width) / float(std::max(extent.height, 1u));
     renderer_->update(slot, palette_, {}, render::makeFrameUniforms(c, aspect, render::Lighting{}));
-    renderer_->recordSkin(cb, slot);
+    if (!skinned_[slot]) renderer_->recordSkin(cb, slot);
+    skinned_[slot] = true;
   }
   // Inside rendering.
   void draw(VkCommandBuffer cb, std::uint32_t slot) { renderer_->recordDraw(cb, slot, glm::mat4(1.0f)); }
@@ -36,6 +37,7 @@ class Stands {
  private:
   std::unique_ptr<render::CharacterRenderer> renderer_;
   std::vector<glm::mat4> palette_;
+  std::vector<bool> skinned_;
 };
 
 }  // namespace vantage::cli
