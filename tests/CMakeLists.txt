@@ -65,7 +65,10 @@ if(XVFB_RUN)
   add_test(NAME cli.view_window_xvfb
            COMMAND bash ${cli_script} view_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-  set_tests_properties(cli.view_window_xvfb PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
+  add_test(NAME cli.view_scene_xvfb
+           COMMAND bash ${cli_script} view_scene_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
+                   ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  set_tests_properties(cli.view_window_xvfb cli.view_scene_xvfb PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
 endif()
 
 vantage_add_test(vantage_humanoid_tests SOURCES humanoid_test.cpp DEPENDS vantage_humanoid vantage_asset LABELS cpu)

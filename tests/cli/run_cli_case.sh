@@ -123,6 +123,13 @@ PY
       --resize-at 10 --validation >"$out" 2>"$err" </dev/null || fail "exit code $?"
     grep -qE 'presented 40 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
       fail "no swapchain recreation after resize" ;;
+  view_scene_xvfb)
+    # The crowd scene in a window on a virtual X server: frames in flight, a resize, validation on.
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 320x180 --frames 20 \
+      --resize-at 8 --validation >"$out" 2>"$err" </dev/null || fail "exit code $?"
+    grep -qE 'presented 20 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
+      fail "no swapchain recreation after resize" ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

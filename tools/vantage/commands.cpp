@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -20,7 +21,9 @@
 #include "io/scene_json.h"
 #include "io/viewspace_json.h"
 #include "render/character_renderer.h"
+#include "render/crowd_renderer.h"
 #include "render/target.h"
+#include "stands.h"
 #include "viewspace/evaluator.h"
 
 namespace vantage::cli {
@@ -296,21 +299,15 @@ int runDevices(int argc, char** argv) {
 
 namespace {
 
-// The window loop: frames in flight, swapchain recreation on resize, no device idling.
-int viewLoop(gpu::Context& gpu, GLFWwindow* window, const Character& character,
-             std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt) {
-  auto swapchain = gpu::Swapchain::create(gpu, window);
-  if (!swapchain) return inputError(swapchain.error());
-  gpu::Swapchain& sc = **swapchain;
-  gpu::FrameRing frames(gpu);
-  render::CharacterRenderer renderer(gpu, character, sc.format(), render::kDepthFormat,
-                                     frames.size());
-  std::vector<gpu::Image> depth;  // one per frame slot, sized to the swapchain
-  PosedCharacter posed;
-  poseAt(character, clip, 0.0f, posed, true);
-  const glm::vec3 center = 0.5f * (posed.boundsMin + posed.boundsMax);
-  const float duration = clip == kNoIndex ? 0.0f : character.clips[clip].duration;
+// What a window frame draws. `record` gets the frame slot, the swapchain extent, the time since
+// start and `begin`, which begins rendering into the acquired image: passes outside rendering
+// (compute) go before calling it, draws after.
+using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const std::function<void()>& begin)>;
 
+// The window loop: frames in flight, swapchain recreation on resize, no device idling.
+int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::FrameRing& frames,
+               std::uint32_t maxFrames, std::uint32_t resizeAt, const RecordFrame& record) {
+  std::vector<gpu::Image> depth;  // one per frame slot, sized to the swapchain
   Stopwatch clock;
   std::uint32_t presented = 0;
   while (!glfwWindowShouldClose(window) && (maxFrames == 0 || presented < maxFrames)) {
@@ -326,20 +323,11 @@ int viewLoop(gpu::Context& gpu, GLFWwindow* window, const Character& character,
                                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                      VK_IMAGE_ASPECT_DEPTH_BIT);
     }
-    const float t = static_cast<float>(clock.elapsedMs() * 1e-3);
-    poseAt(character, clip, duration > 0.0f ? std::fmod(t, duration) : 0.0f, posed, false);
-    const float aspect = float(sc.extent().width) / float(sc.extent().height);
-    render::Camera camera = render::frameBox(
-        posed.boundsMin, posed.boundsMax, aspect,
-        glm::vec3(-std::sin(0.3f * t), -0.2f, -std::cos(0.3f * t)));
-    camera.target = center;
-    renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
-                    render::makeFrameUniforms(camera, aspect, render::Lighting{}));
-    renderer.recordSkin(slot.cmd, slot.index);
     const gpu::Image& d = depth[slot.index];
-    render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), d.handle(),
-                           d.view(), sc.extent(), kBackground);
-    renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
+    record(slot, sc.extent(), static_cast<float>(clock.elapsedMs() * 1e-3), [&] {
+      render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), d.handle(),
+                             d.view(), sc.extent(), kBackground);
+    });
     vkCmdEndRendering(slot.cmd);
     // Colour writes finish before the presentation engine reads the image.
     gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT,
@@ -356,10 +344,60 @@ int viewLoop(gpu::Context& gpu, GLFWwindow* window, const Character& character,
   return validationResult(gpu);
 }
 
+// One character playing its clip, the camera circling it.
+int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& character,
+                  std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt) {
+  auto swapchain = gpu::Swapchain::create(gpu, window);
+  if (!swapchain) return inputError(swapchain.error());
+  gpu::FrameRing frames(gpu);
+  render::CharacterRenderer renderer(gpu, character, (*swapchain)->format(), render::kDepthFormat,
+                                     frames.size());
+  PosedCharacter posed;
+  poseAt(character, clip, 0.0f, posed, true);
+  const glm::vec3 center = 0.5f * (posed.boundsMin + posed.boundsMax);
+  const float duration = clip == kNoIndex ? 0.0f : character.clips[clip].duration;
+  return windowLoop(gpu, window, **swapchain, frames, maxFrames, resizeAt,
+                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
+    poseAt(character, clip, duration > 0.0f ? std::fmod(t, duration) : 0.0f, posed, false);
+    const float aspect = float(extent.width) / float(extent.height);
+    render::Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect,
+                                             glm::vec3(-std::sin(0.3f * t), -0.2f, -std::cos(0.3f * t)));
+    camera.target = center;
+    renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
+                    render::makeFrameUniforms(camera, aspect, render::Lighting{}));
+    renderer.recordSkin(slot.cmd, slot.index);
+    begin();
+    renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
+  });
+}
+
+// A crowd scene playing along its camera path (looping), with its stands.
+int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, std::uint32_t maxFrames,
+              std::uint32_t resizeAt) {
+  if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st) return inputError(st.error());
+  auto swapchain = gpu::Swapchain::create(gpu, window);
+  if (!swapchain) return inputError(swapchain.error());
+  gpu::FrameRing frames(gpu);
+  render::CrowdRenderer crowd(gpu, scene.crowd, (*swapchain)->format(), render::kDepthFormat, frames.size());
+  std::unique_ptr<Stands> stands;
+  if (scene.hasStadium) stands = std::make_unique<Stands>(gpu, scene.stadium, frames.size(), (*swapchain)->format());
+  return windowLoop(gpu, window, **swapchain, frames, maxFrames, resizeAt,
+                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
+    const GlobalCamera cam = scene.camera(scene.cameraPath.startTime() + std::fmod(t, std::max(scene.duration(), 1e-3f)));
+    crowd.update(slot.index, cam, extent, {});
+    crowd.recordCompute(slot.cmd, slot.index);
+    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
+    begin();
+    if (stands) stands->draw(slot.cmd, slot.index);
+    crowd.recordDraw(slot.cmd, slot.index);
+  });
+}
+
 }  // namespace
 
 int runView(int argc, char** argv) {
-  auto args = parse(argc, argv, 2, {"--clip", "--size", "--frames", "--device", "--resize-at"},
+  auto args = parse(argc, argv, 2,
+                    {"--clip", "--size", "--frames", "--device", "--resize-at", "--asset-root"},
                     {"--validation"});
   if (!args) return usageError("view", args.error().message);
   if (args->positional.size() != 1) return usageError("view", "expected one INPUT file");
@@ -380,10 +418,24 @@ int runView(int argc, char** argv) {
     if (!v) return usageError("view", v.error().message);
     resizeAt = *v;
   }
-  auto character = loadCharacter(args->positional[0]);
-  if (!character) return inputError(character.error());
-  auto clip = chooseClip(*character, *args);
-  if (!clip) return inputError(clip.error());
+  // A crowd scene, or one character.
+  std::optional<Scene> scene;
+  std::optional<Character> character;
+  std::uint32_t clip = kNoIndex;
+  if (looksLikeScene(args->positional[0])) {
+    SceneLoadOptions so;
+    so.assetRoot = args->get("--asset-root").value_or("");
+    auto s = loadScene(args->positional[0], so);
+    if (!s) return inputError(s.error());
+    scene = std::move(s).value();
+  } else {
+    auto c = loadCharacter(args->positional[0]);
+    if (!c) return inputError(c.error());
+    character = std::move(c).value();
+    auto chosen = chooseClip(*character, *args);
+    if (!chosen) return inputError(chosen.error());
+    clip = *chosen;
+  }
 
   if (!glfwInit()) return inputError(Error{"no display: cannot open a window (use vantage render)"});
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
@@ -394,8 +446,9 @@ int runView(int argc, char** argv) {
     inputError(Error{"cannot create a window"});
   } else {
     auto ctx = makeContext(*args, true);
-    code = ctx ? viewLoop(**ctx, window, *character, *clip, maxFrames, resizeAt)
-               : inputError(ctx.error());
+    if (!ctx) code = inputError(ctx.error());
+    else if (scene) code = viewScene(**ctx, window, *scene, maxFrames, resizeAt);
+    else code = viewCharacter(**ctx, window, *character, clip, maxFrames, resizeAt);
     glfwDestroyWindow(window);
   }
   glfwTerminate();

@@ -13,8 +13,9 @@ namespace vantage::cli {
 
 class Stands {
  public:
-  Stands(gpu::Context& ctx, const Character& stadium, std::uint32_t framesInFlight)
-      : renderer_(std::make_unique<render::CharacterRenderer>(ctx, stadium, render::kOffscreenColorFormat,
+  Stands(gpu::Context& ctx, const Character& stadium, std::uint32_t framesInFlight,
+         VkFormat colorFormat = render::kOffscreenColorFormat)
+      : renderer_(std::make_unique<render::CharacterRenderer>(ctx, stadium, colorFormat,
                                                               render::kDepthFormat, framesInFlight)),
         palette_(stadium.palette.size(), glm::mat4(1.0f)), skinned_(framesInFlight, false) {}
 
