@@ -30,6 +30,8 @@ class Swapchain {
   // a semaphore is never re-signalled while an earlier present of another frame still waits.
   VkSemaphore renderFinished(std::uint32_t i) const { return renderFinished_[i]; }
   std::uint32_t recreateCount() const { return recreateCount_; }
+  // Whether images can be copied out (screenshots): TRANSFER_SRC is supported by the surface.
+  bool readable() const { return (usage_ & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0; }
 
   // Acquires the next image, signalling `acquired`. Returns false when the swapchain had to be
   // recreated (or the window is minimised): skip this frame; `acquired` was not signalled.

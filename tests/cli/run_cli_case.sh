@@ -127,9 +127,13 @@ PY
     # The crowd scene in a window on a virtual X server: frames in flight, a resize, validation on.
     scene=$(dirname "$assets")/mexican_wave/scene.json
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 320x180 --frames 20 \
-      --resize-at 8 --validation >"$out" 2>"$err" </dev/null || fail "exit code $?"
+      --resize-at 8 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null || fail "exit code $?"
     grep -qE 'presented 20 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
-      fail "no swapchain recreation after resize" ;;
+      fail "no swapchain recreation after resize"
+    # The screenshot of the last presented frame shows the crowd: a blank 480x360 frame
+    # compresses to a few KB, thousands of characters do not.
+    head -c 8 "$work/window.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "screenshot is not a PNG"
+    [ "$(stat -c %s "$work/window.png")" -gt 20000 ] || fail "the window screenshot looks empty" ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

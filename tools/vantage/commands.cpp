@@ -305,9 +305,13 @@ namespace {
 using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const std::function<void()>& begin)>;
 
 // The window loop: frames in flight, swapchain recreation on resize, no device idling.
+// With `screenshot` set and a frame limit, the last frame is also copied out and written as PNG.
 int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::FrameRing& frames,
-               std::uint32_t maxFrames, std::uint32_t resizeAt, const RecordFrame& record) {
+               std::uint32_t maxFrames, std::uint32_t resizeAt, const RecordFrame& record,
+               const std::string& screenshot) {
   std::vector<gpu::Image> depth;  // one per frame slot, sized to the swapchain
+  gpu::Buffer shot;
+  VkExtent2D shotExtent{};
   Stopwatch clock;
   std::uint32_t presented = 0;
   while (!glfwWindowShouldClose(window) && (maxFrames == 0 || presented < maxFrames)) {
@@ -329,11 +333,32 @@ int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::F
                              d.view(), sc.extent(), kBackground);
     });
     vkCmdEndRendering(slot.cmd);
-    // Colour writes finish before the presentation engine reads the image.
-    gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT,
-                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkAccessFlags2 access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    if (!screenshot.empty() && sc.readable() && maxFrames && presented + 1 == maxFrames) {
+      shotExtent = sc.extent();
+      shot = gpu::Buffer(gpu, VkDeviceSize{shotExtent.width} * shotExtent.height * 4,
+                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::kReadback);
+      // Colour writes finish before the copy reads the image.
+      gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT, layout,
+                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
+                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {shotExtent.width, shotExtent.height, 1};
+      vkCmdCopyImageToBuffer(slot.cmd, sc.image(imageIndex), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                             shot.handle(), 1, &region);
+      // The copy lands before the host reads it after the final fence.
+      gpu::memoryBarrier(slot.cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+      layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+      stage = VK_PIPELINE_STAGE_2_COPY_BIT;
+      access = 0;  // a read: nothing to make available
+    }
+    // Writes (or the screenshot's read) finish before the presentation engine reads the image.
+    gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT, layout,
+                      VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, VK_PIPELINE_STAGE_2_NONE, 0);
     frames.submit(slot, sc.renderFinished(imageIndex));
     sc.present(imageIndex, sc.renderFinished(imageIndex));
     ++presented;
@@ -341,12 +366,27 @@ int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::F
   frames.waitAll();
   VANTAGE_INFO("presented %u frames in %.1f ms, %u swapchain recreations", presented,
                clock.elapsedMs(), sc.recreateCount());
+  if (!screenshot.empty()) {
+    if (!shot.mapped()) return inputError(Error{screenshot + ": no frame could be copied out of this window"});
+    shot.invalidate();
+    std::vector<std::uint8_t> px(static_cast<const std::uint8_t*>(shot.mapped()),
+                                 static_cast<const std::uint8_t*>(shot.mapped()) + shot.size());
+    const bool bgra = sc.format() == VK_FORMAT_B8G8R8A8_SRGB || sc.format() == VK_FORMAT_B8G8R8A8_UNORM;
+    for (std::size_t i = 0; i < px.size(); i += 4) {
+      if (bgra) std::swap(px[i], px[i + 2]);
+      px[i + 3] = 255;
+    }
+    if (auto st = gpu::writePng(screenshot, shotExtent.width, shotExtent.height, px); !st)
+      return inputError(st.error());
+    VANTAGE_INFO("wrote %s", screenshot.c_str());
+  }
   return validationResult(gpu);
 }
 
 // One character playing its clip, the camera circling it.
 int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& character,
-                  std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt) {
+                  std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt,
+                  const std::string& screenshot) {
   auto swapchain = gpu::Swapchain::create(gpu, window);
   if (!swapchain) return inputError(swapchain.error());
   gpu::FrameRing frames(gpu);
@@ -368,12 +408,12 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
     renderer.recordSkin(slot.cmd, slot.index);
     begin();
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
-  });
+  }, screenshot);
 }
 
 // A crowd scene playing along its camera path (looping), with its stands.
 int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, std::uint32_t maxFrames,
-              std::uint32_t resizeAt) {
+              std::uint32_t resizeAt, const std::string& screenshot) {
   if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st) return inputError(st.error());
   auto swapchain = gpu::Swapchain::create(gpu, window);
   if (!swapchain) return inputError(swapchain.error());
@@ -390,14 +430,15 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, std::ui
     begin();
     if (stands) stands->draw(slot.cmd, slot.index);
     crowd.recordDraw(slot.cmd, slot.index);
-  });
+  }, screenshot);
 }
 
 }  // namespace
 
 int runView(int argc, char** argv) {
   auto args = parse(argc, argv, 2,
-                    {"--clip", "--size", "--frames", "--device", "--resize-at", "--asset-root"},
+                    {"--clip", "--size", "--frames", "--device", "--resize-at", "--asset-root",
+                     "--screenshot"},
                     {"--validation"});
   if (!args) return usageError("view", args.error().message);
   if (args->positional.size() != 1) return usageError("view", "expected one INPUT file");
@@ -447,8 +488,10 @@ int runView(int argc, char** argv) {
   } else {
     auto ctx = makeContext(*args, true);
     if (!ctx) code = inputError(ctx.error());
-    else if (scene) code = viewScene(**ctx, window, *scene, maxFrames, resizeAt);
-    else code = viewCharacter(**ctx, window, *character, clip, maxFrames, resizeAt);
+    const std::string shotPath = args->get("--screenshot").value_or("");
+    if (!shotPath.empty() && !maxFrames) code = usageError("view", "--screenshot needs --frames N");
+    else if (scene) code = viewScene(**ctx, window, *scene, maxFrames, resizeAt, shotPath);
+    else code = viewCharacter(**ctx, window, *character, clip, maxFrames, resizeAt, shotPath);
     glfwDestroyWindow(window);
   }
   glfwTerminate();

@@ -19,7 +19,7 @@ const char kUsage[] =
     "  render SCENE.json --out wave.mp4|frame_%04d.png|DIR [--frames N] [--size WxH]\n"
     "         render a crowd scene along its camera path (MP4 through ffmpeg), stats JSON beside\n"
     "  validate FILE        check a glTF file; prints a summary, exit 1 on errors\n"
-    "  view INPUT|SCENE.json [--clip NAME|INDEX] [--size WxH] [--frames N]\n"
+    "  view INPUT|SCENE.json [--clip NAME|INDEX] [--size WxH] [--frames N [--screenshot F.png]]\n"
     "         open a window: play a character's clip, or a crowd scene along its camera path\n"
     "  pose VIEWSPACE.json --camera X,Y,Z [--look-at X,Y,Z] [--time T]\n"
     "       [--weights continuous|barycentric|inverse-distance] [-r N] [--json] [--asset-root DIR]\n"
