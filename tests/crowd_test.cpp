@@ -11,6 +11,7 @@
 
 #include "crowd/reference.h"
 #include "gpu/commands.h"
+#include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/viewspace_json.h"
 #include "render/crowd_renderer.h"
@@ -62,17 +63,8 @@ class GpuCrowd : public test::GpuTest {
   render::CrowdRenderer::Readback frame(render::CrowdRenderer& r, const GlobalCamera& cam,
                                         const render::CrowdFrameSettings& settings,
                                         std::vector<std::uint8_t>* pixels = nullptr) {
-    const VkExtent2D extent{160, 120};
-    render::OffscreenTarget target(*ctx_, extent);
-    r.update(0, cam, extent, settings);
-    ctx_->submitAndWait([&](VkCommandBuffer cb) {
-      r.recordCompute(cb, 0);
-      target.begin(cb, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
-      r.recordDraw(cb, 0);
-      target.endAndCopy(cb);
-    });
-    if (pixels) *pixels = target.pixels();
-    return r.readBack();
+    render::OffscreenTarget target(*ctx_, VkExtent2D{160, 120});
+    return test::renderCrowdFrame(*ctx_, r, target, cam, settings, pixels);
   }
 };
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "crowd/reference.h"
+#include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/scene_json.h"
 #include "render/crowd_renderer.h"
@@ -62,14 +63,7 @@ TEST_F(CullingOracle, EveryCharacterARayHitsIsVisible) {
   ASSERT_NE(device, nullptr);
   for (float t : {0.0f, 3.0f, 7.5f, 12.0f}) {
     const GlobalCamera cam = scene->camera(t);
-    renderer.update(0, cam, extent, {});
-    ctx_->submitAndWait([&](VkCommandBuffer cb) {
-      renderer.recordCompute(cb, 0);
-      target.begin(cb, glm::vec4(0.0f));
-      renderer.recordDraw(cb, 0);
-      target.endAndCopy(cb);
-    });
-    const auto rb = renderer.readBack();
+    const auto rb = test::renderCrowdFrame(*ctx_, renderer, target, cam);
 
     RTCScene world = rtcNewScene(device);
     for (const Instance& in : crowd.instances) addCharacter(device, world, crowd, in, cam);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "crowd/reference.h"
+#include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/scene_json.h"
 #include "render/crowd_renderer.h"
@@ -30,16 +31,7 @@ TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
   const VkExtent2D extent{160, 90};
   render::OffscreenTarget target(*ctx_, extent);
-  auto frame = [&](float t) {
-    renderer.update(0, scene->camera(t), extent, {});
-    ctx_->submitAndWait([&](VkCommandBuffer cb) {
-      renderer.recordCompute(cb, 0);
-      target.begin(cb, glm::vec4(0.0f));
-      renderer.recordDraw(cb, 0);
-      target.endAndCopy(cb);
-    });
-    return renderer.readBack();
-  };
+  auto frame = [&](float t) { return test::renderCrowdFrame(*ctx_, renderer, target, scene->camera(t)); };
   // Azimuth (around the wave centre) of the visible characters whose local camera is nearest
   // the crest key view.
   auto crestAzimuth = [&](const render::CrowdRenderer::Readback& rb, std::size_t* count) {
