@@ -4,6 +4,11 @@
 
 #include <vector>
 
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/scene_json.h"
 #include "render/crowd_renderer.h"
 #include "render/target.h"
 
@@ -22,6 +27,15 @@ inline render::CrowdRenderer::Readback renderCrowdFrame(
   });
   if (pixels) *pixels = target.pixels();
   return renderer.readBack();
+}
+
+// The shipped Mexican-wave scene with `characters` characters (fails the test if it cannot load).
+inline Scene loadWaveScene(std::uint32_t characters) {
+  SceneLoadOptions options;
+  options.characters = characters;
+  auto scene = loadScene(std::string(VANTAGE_DEMOS_DIR) + "/mexican_wave/scene.json", options);
+  EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+  return scene.ok() ? std::move(scene).value() : Scene{};
 }
 
 }  // namespace vantage::test

@@ -51,10 +51,9 @@ void addCharacter(RTCDevice device, RTCScene scene, const Crowd& crowd, const In
 }
 
 TEST_F(CullingOracle, EveryCharacterARayHitsIsVisible) {
-  SceneLoadOptions so;
-  so.characters = 1500;
-  auto scene = loadScene(std::string(VANTAGE_DEMOS_DIR) + "/mexican_wave/scene.json", so);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const Scene loaded = test::loadWaveScene(1500);
+  const Scene* scene = &loaded;
+  ASSERT_FALSE(scene->crowd.instances.empty());
   const Crowd& crowd = scene->crowd;
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
   const VkExtent2D extent{160, 90};

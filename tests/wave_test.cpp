@@ -23,10 +23,9 @@ float angleDiff(float a, float b) {
 }
 
 TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
-  SceneLoadOptions so;
-  so.characters = 3000;
-  auto scene = loadScene(std::string(VANTAGE_DEMOS_DIR) + "/mexican_wave/scene.json", so);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const Scene loaded = test::loadWaveScene(3000);
+  const Scene* scene = &loaded;
+  ASSERT_FALSE(scene->crowd.instances.empty());
   const Crowd& crowd = scene->crowd;
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
   const VkExtent2D extent{160, 90};
