@@ -19,4 +19,5 @@ vantage_add_library(gpu SOURCES gpu/context.cpp gpu/resources.cpp gpu/commands.c
                     DEPENDS vantage_core Vulkan::Vulkan glfw PRIVATE_DEPENDS vantage_stb)
 vantage_add_library(render SOURCES render/character_renderer.cpp render/camera.cpp render/target.cpp
                     render/crowd_renderer.cpp render/ceilings.cpp render/impostor_atlas.cpp
+                    render/environment_renderer.cpp render/scene_renderer.cpp
                     DEPENDS vantage_gpu vantage_anim vantage_crowd vantage_shaders)

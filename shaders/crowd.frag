@@ -1,20 +1,4 @@
 #version 460
-// Crowd shading: directional light with hemisphere ambient, vertex base colour times tint
-// (linear; the sRGB target encodes). Two-sided, as mesh.frag.
+// Crowd meshes without shadows (vantage/crowd_shade.glsl).
 #extension GL_GOOGLE_include_directive : require
-#include "vantage/gpu_types.h"
-
-layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-
-layout(location = 0) in vec3 inWorldPos;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec3 inColor;
-layout(location = 0) out vec4 outColor;
-
-void main() {
-  vec3 n = normalize(inNormal);
-  if (dot(n, frame.cameraPosition.xyz - inWorldPos) < 0.0) n = -n;
-  const float diffuse = max(dot(n, -frame.lightDirection.xyz), 0.0);
-  const vec3 ambient = mix(frame.ambientColor.rgb, frame.skyColor.rgb, 0.5 + 0.5 * n.y);
-  outColor = vec4(inColor * (ambient + frame.lightColor.rgb * frame.lightColor.w * diffuse), 1.0);
-}
+#include "vantage/crowd_shade.glsl"

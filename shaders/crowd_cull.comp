@@ -59,13 +59,14 @@ void main() {
   StencilGpu s;
   computeStencil(arch, cam, s);
   s.header.y = index;
+  const bool impostor = lod == frame.options.x;
+  if (impostor) s.header.z = dominantPose(arch, s);  // all the impostor vertex shader reads
   stencils[slot] = s;
 
   const uint bucket = inst.info.x * VANTAGE_MAX_LODS + lod;
   // Compute skinning: room for this character's vertices (none left: it is not drawn).
   uint first = VANTAGE_NONE;
   const uint count = bucketInfo[bucket].mesh.y;
-  const bool impostor = lod == frame.options.x;
   if (push.skinnedCapacity != 0u && !impostor) {
     first = atomicAdd(counters.visible.y, count);
     if (first > push.skinnedCapacity || count > push.skinnedCapacity - first) first = VANTAGE_NONE;  // full

@@ -9,9 +9,6 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 2) readonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Stencils { StencilGpu stencils[]; };
-layout(std430, set = 0, binding = 4) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
-layout(std430, set = 0, binding = 5) readonly buffer Stations { StationGpu stations[]; };
-layout(std430, set = 0, binding = 6) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
 layout(std430, set = 0, binding = 7) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
 layout(std430, set = 0, binding = 9) readonly buffer Rows { ImpostorRowGpu rows[]; };
 layout(set = 0, binding = 8) uniform sampler2D atlasForSize;  // the atlas; only its size here
@@ -26,22 +23,8 @@ void main() {
   const uint archetype = inst.info.x;
   const ImpostorArchetypeGpu imp = impostors[archetype];
 
-  // The dominant key pose of the character's stencil (the heavier bracketing station).
-  const StencilGpu s = stencils[entry.y];
-  uint best = 0u;
-  float bestWeight = -1.0;
-  for (uint i = 0u; i < s.header.x; ++i) {
-    const float w = uintBitsToFloat(s.entries[i].z), beta = uintBitsToFloat(s.entries[i].w);
-    const KeyViewGpu k = keyViews[archetypes[archetype].offsets.x + s.entries[i].x];
-    const uint station = k.stations.x + s.entries[i].y + (beta > 0.5 && s.entries[i].y + 1u < k.stations.y ? 1u : 0u);
-    const float weight = w * max(beta, 1.0 - beta);
-    if (weight > bestWeight) {
-      bestWeight = weight;
-      best = floatBitsToUint(stations[station].distancePose.y);
-    }
-  }
-
-  const uint row = imp.rows.x + best;
+  // The dominant key pose, chosen once per character by culling (stencil.glsl dominantPose).
+  const uint row = imp.rows.x + stencils[entry.y].header.z;
   const ImpostorRowGpu tile = rows[row];
   // The yaw bin: where the camera is, seen from the character (character faces +Z).
   const vec3 eye = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz - tile.frame.xyz;

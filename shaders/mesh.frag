@@ -9,6 +9,8 @@ layout(std430, set = 0, binding = 3) readonly buffer Materials { MaterialGpu mat
 layout(set = 0, binding = 4) uniform sampler2D textures[VANTAGE_MAX_TEXTURES];
 
 layout(push_constant) uniform Push { DrawPush push; };
+// Untextured materials get their own pipeline: on lavapipe even a skipped texture fetch costs.
+layout(constant_id = 0) const bool kTextured = true;
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
@@ -18,7 +20,7 @@ layout(location = 0) out vec4 outColor;
 void main() {
   const MaterialGpu material = materials[push.material.x];
   vec4 base = material.baseColor;
-  if (material.texture.x != VANTAGE_NONE) base *= texture(textures[material.texture.x], inUv);
+  if (kTextured && material.texture.x != VANTAGE_NONE) base *= texture(textures[material.texture.x], inUv);
 
   vec3 n = normalize(inNormal);
   const vec3 toCamera = normalize(frame.cameraPosition.xyz - inWorldPos);

@@ -111,7 +111,7 @@ TEST_F(GpuRender, CharacterCoversFrameAndIsLit) {
   }
   const render::Camera camera = render::frameBox(lo, hi, 1.0f);
   renderer.update(0, p.palette, p.pose.morphWeights,
-                  render::makeFrameUniforms(camera, 1.0f, render::Lighting{}));
+                  render::makeFrameUniforms(camera, 1.0f, Lighting{}));
   const glm::vec4 clear(0.0f, 0.0f, 1.0f, 1.0f);  // pure blue: easy to tell apart
   ctx_->submitAndWait([&](VkCommandBuffer cb) {
     renderer.recordSkin(cb, 0);
@@ -171,7 +171,7 @@ TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
     gpu::FrameSlot& slot = frames.begin();
     Posed p = poseAt(*c, 0, 0.1f * frame);
     renderer.update(slot.index, p.palette, p.pose.morphWeights,
-                    render::makeFrameUniforms(camera, 1.0f, render::Lighting{}));
+                    render::makeFrameUniforms(camera, 1.0f, Lighting{}));
     renderer.recordSkin(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));

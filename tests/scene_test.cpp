@@ -20,6 +20,11 @@ TEST(SceneFile, MexicanWaveLoads) {
   EXPECT_EQ(scene->crowd.archetypes.size(), 3u);
   EXPECT_EQ(scene->crowd.instances.size(), 10000u);
   EXPECT_EQ(scene->crowd.instances[5].mapping, MappingKind::kWave);
+  // Its sun: shadows on, travelling down and away from the first camera.
+  EXPECT_TRUE(scene->lighting.shadows);
+  EXPECT_EQ(scene->lighting.shadowMapSize, 1024u);
+  EXPECT_NEAR(glm::length(scene->lighting.direction), 1.0f, 1e-5f);
+  EXPECT_LT(scene->lighting.direction.y, 0.0f);
   // Placed by ray casts on the stands: every character stands on a tread (height a multiple of
   // the row rise) and faces the pitch.
   ASSERT_TRUE(scene->hasStadium);
@@ -104,7 +109,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"MoreCharactersThanSeats", "\"characters\": 10000", "\"characters\": 200000", "seats"},
         BadScene{"StadiumNoRayHits", "\"rows\": 40", "\"rows\": 40, \"file\": \"humanoid_blue.glb\"",
                  "no seat ray hits the stadium"},
-        BadScene{"StadiumRowsOutOfRange", "\"rows\": 40", "\"rows\": 0", "stadium.rows"}),
+        BadScene{"StadiumRowsOutOfRange", "\"rows\": 40", "\"rows\": 0", "stadium.rows"},
+        BadScene{"SunPointingUp", "-0.75", "0.75", "lights.sun.direction: must point down"},
+        BadScene{"ShadowsNotBoolean", "\"shadows\": true", "\"shadows\": \"yes\"", "lights.sun.shadows: expected true or false"},
+        BadScene{"ShadowMapTooSmall", "\"shadowMapSize\": 1024", "\"shadowMapSize\": 100", "lights.sun.shadowMapSize: must be in [256, 8192]"},
+        BadScene{"NegativeIntensity", "\"intensity\": 1.7", "\"intensity\": -1", "lights.sun.intensity"},
+        BadScene{"UnknownLightKey", "\"skyZenith\"", "\"skyTop\"", "lights.skyTop: unknown key"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {

@@ -197,4 +197,14 @@ void skinVertices(const Character& character, const Pose& pose, std::span<const 
   }
 }
 
+std::vector<SkinnedVertex> restVertices(const Character& character) {
+  std::vector<glm::mat4> model(character.nodes.size()), palette(character.palette.size());
+  const Pose rest = restPose(character);
+  computeModelMatrices(character, rest, model);
+  computeSkinPalette(character, model, palette);
+  std::vector<SkinnedVertex> out(character.vertices.size());
+  skinVertices(character, rest, palette, out);
+  return out;
+}
+
 }  // namespace vantage

@@ -43,4 +43,7 @@ struct SkinnedVertex {
 void skinVertices(const Character& character, const Pose& pose, std::span<const glm::mat4> palette,
                   std::span<SkinnedVertex> out);
 
+// Every vertex in the rest pose, in model space (static scenery: ray casts, world-space meshes).
+std::vector<SkinnedVertex> restVertices(const Character& character);
+
 }  // namespace vantage

@@ -9,12 +9,7 @@ namespace vantage {
 Result<std::vector<Seat>> placeOnStadium(const Character& stadium,
                                          const std::vector<SeatCandidate>& candidates) {
   // The stands in the rest pose, in model space.
-  std::vector<glm::mat4> model(stadium.nodes.size()), palette(stadium.palette.size());
-  const Pose rest = restPose(stadium);
-  computeModelMatrices(stadium, rest, model);
-  computeSkinPalette(stadium, model, palette);
-  std::vector<SkinnedVertex> verts(stadium.vertices.size());
-  skinVertices(stadium, rest, palette, verts);
+  const std::vector<SkinnedVertex> verts = restVertices(stadium);
   std::vector<std::uint32_t> tris;
   for (const Primitive& p : stadium.primitives)
     if (p.lod == 0) tris.insert(tris.end(), stadium.indices.begin() + p.firstIndex, stadium.indices.begin() + p.firstIndex + p.indexCount);

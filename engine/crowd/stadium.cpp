@@ -63,6 +63,29 @@ Character buildStadium(const StadiumOptions& o) {
   p.vertexCount = std::uint32_t(c.vertices.size());
   p.indexCount = std::uint32_t(c.indices.size());
   c.primitives.push_back(p);
+
+  // The pitch: a grass oval filling the first row's inner edge (a fan around its centre).
+  Material grass;
+  grass.name = "pitch";
+  grass.baseColorFactor = glm::vec4(0.05f, 0.14f, 0.035f, 1.0f);
+  c.materials.push_back(grass);
+  Primitive pitch;
+  pitch.material = 1;
+  pitch.firstVertex = std::uint32_t(c.vertices.size());
+  pitch.firstIndex = std::uint32_t(c.indices.size());
+  Vertex centre;
+  centre.normal = glm::vec3(0, 1, 0);
+  c.vertices.push_back(centre);
+  for (std::uint32_t s = 0; s <= o.segments; ++s) {
+    Vertex v = centre;
+    v.position = onOval(o.innerRadiusX, o.innerRadiusZ, kTwoPi * float(s) / float(o.segments), 0.0f);
+    c.vertices.push_back(v);
+  }
+  for (std::uint32_t s = 0; s < o.segments; ++s)  // counter-clockwise seen from above
+    for (std::uint32_t k : {0u, s + 1, s + 2}) c.indices.push_back(pitch.firstVertex + k);
+  pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;
+  pitch.indexCount = std::uint32_t(c.indices.size()) - pitch.firstIndex;
+  c.primitives.push_back(pitch);
   return c;
 }
 

@@ -15,7 +15,7 @@ VkShaderModule createShaderModule(VkDevice device, std::span<const std::uint32_t
   return module;
 }
 
-VkDescriptorSetLayout createSetLayout(VkDevice device, std::initializer_list<Binding> bindings) {
+VkDescriptorSetLayout createSetLayout(VkDevice device, std::span<const Binding> bindings) {
   std::vector<VkDescriptorSetLayoutBinding> vk;
   for (const Binding& b : bindings)
     vk.push_back({b.binding, b.type, b.count, b.stages, nullptr});
@@ -57,7 +57,7 @@ VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
 
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
   VkShaderModule vs = createShaderModule(device, desc.vertex);
-  VkShaderModule fs = createShaderModule(device, desc.fragment);
+  VkShaderModule fs = desc.fragment.empty() ? VK_NULL_HANDLE : createShaderModule(device, desc.fragment);
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -68,6 +68,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fs;
   stages[1].pName = "main";
+  stages[1].pSpecializationInfo = desc.fragmentSpecialization;
 
   VkPipelineVertexInputStateCreateInfo vertexInput{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -89,13 +90,14 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   VkPipelineDepthStencilStateCreateInfo depth{
       VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
+  depth.depthWriteEnable = desc.depthWrite ? VK_TRUE : VK_FALSE;
+  depth.depthCompareOp = desc.depthCompare;
   VkPipelineColorBlendAttachmentState blendAttachment{};
   blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                    VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
+  const bool color = desc.colorFormat != VK_FORMAT_UNDEFINED;
+  blend.attachmentCount = color ? 1 : 0;
   blend.pAttachments = &blendAttachment;
   const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
@@ -103,12 +105,12 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   dynamic.pDynamicStates = dynamicStates;
 
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = color ? 1 : 0;
   rendering.pColorAttachmentFormats = &desc.colorFormat;
   rendering.depthAttachmentFormat = desc.depthFormat;
 
   VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  ci.stageCount = 2;
+  ci.stageCount = fs ? 2 : 1;
   ci.pStages = stages;
   ci.pVertexInputState = &vertexInput;
   ci.pInputAssemblyState = &assembly;
@@ -122,29 +124,35 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   VkPipeline pipeline;
   VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &ci, nullptr, &pipeline));
   vkDestroyShaderModule(device, vs, nullptr);
-  vkDestroyShaderModule(device, fs, nullptr);
+  if (fs) vkDestroyShaderModule(device, fs, nullptr);
   return pipeline;
 }
 
 DescriptorWriter& DescriptorWriter::buffer(const Buffer& b, VkDescriptorType type) {
   buffers.push_back({b.handle(), 0, VK_WHOLE_SIZE});
-  bindings.emplace_back(type, buffers.size() - 1);
+  bindings.push_back({bindings.empty() ? 0 : bindings.back().binding + 1, type, buffers.size() - 1});
   return *this;
 }
 
 DescriptorWriter& DescriptorWriter::sampled(VkSampler sampler, VkImageView view) {
-  images.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-  bindings.emplace_back(VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images.size() - 1);
+  return sampledAt(bindings.empty() ? 0 : bindings.back().binding + 1, sampler, view,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+DescriptorWriter& DescriptorWriter::sampledAt(std::uint32_t binding, VkSampler sampler,
+                                              VkImageView view, VkImageLayout layout) {
+  images.push_back({sampler, view, layout});
+  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images.size() - 1});
   return *this;
 }
 
 void DescriptorWriter::write(VkDevice device) const {
   std::vector<VkWriteDescriptorSet> writes(bindings.size());
   for (std::uint32_t i = 0; i < bindings.size(); ++i) {
-    const auto [type, index] = bindings[i];
+    const auto [binding, type, index] = bindings[i];
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[i].dstSet = set;
-    writes[i].dstBinding = i;
+    writes[i].dstBinding = binding;
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = type;
     if (type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) writes[i].pImageInfo = &images[index];

@@ -22,7 +22,10 @@ struct Binding {
 };
 
 VkShaderModule createShaderModule(VkDevice device, std::span<const std::uint32_t> spirv);
-VkDescriptorSetLayout createSetLayout(VkDevice device, std::initializer_list<Binding> bindings);
+VkDescriptorSetLayout createSetLayout(VkDevice device, std::span<const Binding> bindings);
+inline VkDescriptorSetLayout createSetLayout(VkDevice device, std::initializer_list<Binding> bindings) {
+  return createSetLayout(device, std::span<const Binding>(bindings.begin(), bindings.size()));
+}
 VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set,
                                       std::uint32_t pushBytes, VkShaderStageFlags pushStages);
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
@@ -36,23 +39,36 @@ struct GraphicsPipelineDesc {
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  bool depthWrite = true;
+  VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
   const VkSpecializationInfo* vertexSpecialization = nullptr;
+  const VkSpecializationInfo* fragmentSpecialization = nullptr;
   VkPipelineCache cache = VK_NULL_HANDLE;
 };
-// Triangle lists, dynamic viewport/scissor, depth test LESS with writes, dynamic rendering.
+// Triangle lists, dynamic viewport/scissor, depth test (LESS with writes unless told), dynamic
+// rendering. colorFormat UNDEFINED: depth only (no colour attachment); an empty `fragment` too
+// gives a vertex-only pipeline (shadow maps).
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
-// Writes a descriptor set's bindings 0, 1, 2, ... in the order they are added (whole buffers).
+// Writes a descriptor set's bindings 0, 1, 2, ... in the order they are added (whole buffers);
+// sampledAt writes a given binding, and the next one added follows it.
 struct DescriptorWriter {
   VkDescriptorSet set;
   std::vector<VkDescriptorBufferInfo> buffers;
   std::vector<VkDescriptorImageInfo> images;
-  std::vector<std::pair<VkDescriptorType, std::size_t>> bindings;  // type, index in its vector
+  struct Entry {
+    std::uint32_t binding;
+    VkDescriptorType type;
+    std::size_t index;  // in buffers or images
+  };
+  std::vector<Entry> bindings;
 
   DescriptorWriter& ubo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER); }
   DescriptorWriter& ssbo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER); }
   DescriptorWriter& buffer(const Buffer& b, VkDescriptorType type);
   DescriptorWriter& sampled(VkSampler sampler, VkImageView view);  // shader-read-only layout
+  DescriptorWriter& sampledAt(std::uint32_t binding, VkSampler sampler, VkImageView view,
+                              VkImageLayout layout);
   void write(VkDevice device) const;
 };
 

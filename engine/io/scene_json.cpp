@@ -206,6 +206,59 @@ Status parseRender(const Json& doc, Scene& scene) {
   return Ok{};
 }
 
+// "lights": the sun (direction, colour, intensity, shadows), ambient and sky colours.
+Status parseLights(const Json& doc, Lighting& l) {
+  if (!doc.contains("lights")) return Ok{};
+  const Json& j = doc["lights"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(j, "lights"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(j, "lights", {"sun", "ambient", "skyAmbient", "skyHorizon", "skyZenith"}));
+  auto color = [](const Json& parent, const std::string& parentPath, const char* key, glm::vec3& out) -> Status {
+    if (!parent.contains(key)) return Ok{};
+    const std::string path = json::member(parentPath, key);
+    VANTAGE_TRY(c, json::toVec3(parent[key], path));
+    if (glm::any(glm::lessThan(*c, glm::vec3(0.0f))) || glm::any(glm::greaterThan(*c, glm::vec3(16.0f))))
+      return Error{path + ": each component must be in [0, 16]"};
+    out = *c;
+    return Ok{};
+  };
+  VANTAGE_RETURN_IF_ERROR(color(j, "lights", "ambient", l.ambient));
+  VANTAGE_RETURN_IF_ERROR(color(j, "lights", "skyAmbient", l.sky));
+  VANTAGE_RETURN_IF_ERROR(color(j, "lights", "skyHorizon", l.skyHorizon));
+  VANTAGE_RETURN_IF_ERROR(color(j, "lights", "skyZenith", l.skyZenith));
+  if (!j.contains("sun")) return Ok{};
+  const Json& s = j["sun"];
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(s, "lights.sun"));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(s, "lights.sun", {"direction", "color", "intensity", "shadows",
+                                                           "shadowMapSize", "shadowStrength"}));
+  if (s.contains("direction")) {
+    VANTAGE_TRY(d, json::toVec3(s["direction"], "lights.sun.direction"));
+    if (!(d->y < 0.0f))
+      return Error{"lights.sun.direction: must point down (y < 0): it is the direction the light travels"};
+    l.direction = glm::normalize(*d);
+  }
+  VANTAGE_RETURN_IF_ERROR(color(s, "lights.sun", "color", l.color));
+  if (s.contains("intensity")) {
+    VANTAGE_TRY(v, json::toFloat(s["intensity"], "lights.sun.intensity"));
+    if (*v < 0.0f || *v > 100.0f) return Error{"lights.sun.intensity: must be in [0, 100]"};
+    l.intensity = *v;
+  }
+  if (s.contains("shadows")) {
+    if (!s["shadows"].is_boolean()) return Error{"lights.sun.shadows: expected true or false"};
+    l.shadows = s["shadows"].get<bool>();
+  }
+  if (s.contains("shadowMapSize")) {
+    VANTAGE_TRY(v, json::toUint(s["shadowMapSize"], "lights.sun.shadowMapSize", 8192));
+    if (*v < 256) return Error{"lights.sun.shadowMapSize: must be in [256, 8192]"};
+    l.shadowMapSize = *v;
+  }
+  if (s.contains("shadowStrength")) {
+    VANTAGE_TRY(v, json::toFloat(s["shadowStrength"], "lights.sun.shadowStrength"));
+    if (*v < 0.0f || *v > 1.0f) return Error{"lights.sun.shadowStrength: must be in [0, 1]"};
+    l.shadowStrength = *v;
+  }
+  return Ok{};
+}
+
 }  // namespace
 
 GlobalCamera Scene::camera(float t) const {
@@ -256,7 +309,7 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
   auto fail = [&](const Error& e) { return Error{path + ": " + e.message}; };
   if (auto st = json::requireObject(*doc, ""); !st) return fail(st.error());
   if (auto st = json::checkKeys(*doc, "", {"$schema", "format", "version", "archetypes", "crowd",
-                                           "stadium", "camera", "render"});
+                                           "stadium", "camera", "lights", "render"});
       !st)
     return fail(st.error());
   if (doc->value("format", Json()) != "vantage-scene") return fail(Error{"format: must be \"vantage-scene\""});
@@ -274,6 +327,7 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
     return fail(Error{"stadium: required by crowd.layout \"stadium\""});
   if (auto st = parseStadium(*doc, folder, root, scene); !st) return fail(st.error());
   if (auto st = parseCamera(*doc, scene); !st) return fail(st.error());
+  if (auto st = parseLights(*doc, scene.lighting); !st) return fail(st.error());
   if (auto st = parseRender(*doc, scene); !st) return fail(st.error());
   if (auto st = layoutCrowd(scene, options.characters ? options.characters : scene.layout.characters); !st)
     return fail(st.error());

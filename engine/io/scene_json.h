@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/lighting.h"
 #include "core/result.h"
 #include "crowd/crowd.h"
 #include "crowd/scenes.h"
@@ -27,6 +28,7 @@ struct Scene {
   float fovYDegrees = 60.0f, nearPlane = 0.5f, farPlane = 400.0f;
   std::uint32_t width = 1280, height = 720, frames = 240;
   float fps = 30.0f;
+  Lighting lighting;            // "lights"
 
   // The global camera at runtime t.
   GlobalCamera camera(float t) const;

@@ -36,6 +36,7 @@ CharacterRenderer::~CharacterRenderer() {
   // The owner retires every frame that used these resources before destroying the renderer.
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   vkDestroySampler(ctx_.device(), sampler_, nullptr);
+  vkDestroyPipeline(ctx_.device(), untextured_, nullptr);
   skin_.destroy();
   draw_.destroy();
 }
@@ -68,7 +69,7 @@ void CharacterRenderer::uploadStatic(const Character& c) {
                                    in.joints.z | (std::uint32_t{in.joints.w} << 16), p, 0u);
       uvs[v] = in.uv;
     }
-    if (src.lod == 0) draws_.push_back({src.firstIndex, src.indexCount, src.material});
+    if (src.lod == 0) draws_.push_back({src.firstIndex, src.indexCount, src.material, false});
   }
   std::vector<gpu::MorphDeltaGpu> deltas(c.morphDeltas.size());
   for (std::size_t i = 0; i < deltas.size(); ++i)
@@ -94,6 +95,7 @@ void CharacterRenderer::uploadStatic(const Character& c) {
     materials[i].texture = glm::uvec4(textured ? m.baseColorImage + 1 : VANTAGE_NONE, 0, 0, 0);
   }
   if (c.materials.empty()) materials[0] = {glm::vec4(0.8f), glm::uvec4(VANTAGE_NONE, 0, 0, 0)};
+  for (Draw& d : draws_) d.textured = materials[d.material].texture.x != VANTAGE_NONE;
 
   constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   vertices_ = gpu::uploadBuffer<gpu::SkinVertex>(ctx_, verts, kStorage);
@@ -141,6 +143,11 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
   desc.depthFormat = depthFormat;
   desc.cache = ctx_.pipelineCache();
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  const VkBool32 untextured = VK_FALSE;
+  const VkSpecializationMapEntry entry{0, 0, sizeof untextured};
+  const VkSpecializationInfo spec{1, &entry, sizeof untextured, &untextured};
+  desc.fragmentSpecialization = &spec;
+  untextured_ = gpu::createGraphicsPipeline(dev, desc);
 }
 
 void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
@@ -256,12 +263,14 @@ void CharacterRenderer::recordSkin(VkCommandBuffer cb, std::uint32_t slot) {
 void CharacterRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot,
                                    const glm::mat4& placement) {
   Slot& s = slots_[slot];
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &s.drawSet, 0,
                           nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  VkPipeline bound = VK_NULL_HANDLE;
   for (const Draw& d : draws_) {
     if (d.indexCount == 0) continue;
+    const VkPipeline pipeline = d.textured ? draw_.pipeline : untextured_;
+    if (pipeline != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
     gpu::DrawPush push{};
     push.model = placement;
     push.material = glm::uvec4(d.material, 0, 0, 0);

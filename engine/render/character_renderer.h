@@ -13,6 +13,7 @@
 #include <vulkan/vulkan.h>
 
 #include "anim/pose.h"
+#include "core/lighting.h"
 #include "asset/character.h"
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
@@ -20,14 +21,6 @@
 #include "vantage/gpu_types.h"
 
 namespace vantage::render {
-
-struct Lighting {
-  glm::vec3 direction = glm::normalize(glm::vec3(0.45f, -0.8f, -0.55f));  // travel direction
-  glm::vec3 color{1.0f, 0.96f, 0.9f};
-  float intensity = 1.6f;
-  glm::vec3 ambient{0.16f, 0.15f, 0.14f};  // from below
-  glm::vec3 sky{0.32f, 0.36f, 0.42f};      // from above
-};
 
 gpu::FrameUniforms makeFrameUniforms(const Camera& camera, float aspect, const Lighting& light);
 
@@ -74,12 +67,14 @@ class CharacterRenderer {
   std::uint32_t morphWeightCount_ = 0;
   struct Draw {
     std::uint32_t firstIndex, indexCount, material;
+    bool textured;
   };
   std::vector<Draw> draws_;
   gpu::Buffer vertices_, uvs_, indices_, primitives_, deltas_, materials_;
   std::vector<gpu::Image> textures_;  // [0] is a 1x1 white texture
   VkSampler sampler_ = VK_NULL_HANDLE;
-  gpu::PipelineSet skin_, draw_;
+  gpu::PipelineSet skin_, draw_;  // draw_: textured materials
+  VkPipeline untextured_ = VK_NULL_HANDLE;  // draw_'s layout, no texture fetch
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::vector<Slot> slots_;
 };

@@ -7,6 +7,7 @@
 
 #include "gpu/check.h"
 #include "render/impostor_atlas.h"
+#include "render/target.h"
 #include "vantage_shaders.h"
 #include "viewspace/evaluator.h"
 
@@ -187,7 +188,8 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
-  vkDestroyPipeline(ctx_.device(), passThrough_, nullptr);
+  for (VkPipeline p : {passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_})
+    vkDestroyPipeline(ctx_.device(), p, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_, &impostor_})
     p->destroy();
@@ -312,12 +314,20 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
   constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
   draw_.device = dev;
-  draw_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs}});
+  constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  // Binding 10, the shadow map, exists only with shadow maps (lavapipe reads every image
+  // descriptor of a bound set: none may stay unwritten).
+  auto withShadowMap = [&](std::vector<gpu::Binding> bindings) {
+    if (shadows()) bindings.push_back({10, kSampler, kFs});
+    return gpu::createSetLayout(dev, bindings);
+  };
+  draw_.setLayout = withShadowMap(
+      {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs}});
   draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, 0, 0);
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::crowd_vert;
-  desc.fragment = shaders::crowd_frag;
+  desc.fragment = shadows() ? std::span<const std::uint32_t>(shaders::crowd_shadowed_frag)
+                            : std::span<const std::uint32_t>(shaders::crowd_frag);
   desc.layout = draw_.layout;
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
@@ -330,8 +340,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   passThrough_ = gpu::createGraphicsPipeline(dev, desc);
 
   drawSkinned_.device = dev;
-  drawSkinned_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}});
+  drawSkinned_.setLayout =
+      withShadowMap({{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}});
   drawSkinned_.layout = gpu::createPipelineLayout(dev, drawSkinned_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_skinned_vert;
   desc.vertexSpecialization = nullptr;
@@ -348,55 +358,101 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.fragment = shaders::crowd_impostor_frag;
   desc.layout = impostor_.layout;
   impostor_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+
+  if (!shadows()) return;
+  // Into the shadow map: depth only.
+  gpu::GraphicsPipelineDesc depth;
+  depth.depthFormat = kDepthFormat;
+  depth.cache = ctx_.pipelineCache();
+  depth.vertex = shaders::crowd_vert;
+  depth.fragment = shaders::crowd_depth_frag;
+  depth.layout = draw_.layout;
+  shadowDraw_ = gpu::createGraphicsPipeline(dev, depth);
+  depth.vertex = shaders::crowd_skinned_vert;
+  depth.layout = drawSkinned_.layout;
+  shadowSkinned_ = gpu::createGraphicsPipeline(dev, depth);
+  depth.vertex = shaders::crowd_impostor_vert;
+  depth.fragment = shaders::crowd_impostor_depth_frag;
+  depth.layout = impostor_.layout;
+  shadowImpostor_ = gpu::createGraphicsPipeline(dev, depth);
 }
 
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
-  // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor) plus the
-  // naive baseline's draw set (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 60 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 8 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, framesInFlight}};
+  // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
+  // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
+  // (allocated when first used).
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 8 * framesInFlight;
+  pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
+  auto allocate = [&](VkDescriptorSetLayout layout) {
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_;
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &layout;
+    VkDescriptorSet set;
+    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+    return set;
+  };
+  // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
+  // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold it too
+  // though their pipelines never read it: lavapipe dereferences every image in a bound set.
+  auto graphicsSets = [&](const Buffer& frame, VkImageView shadowMap, VkDescriptorSet* draw,
+                          VkDescriptorSet* drawSkinned, VkDescriptorSet* impostor) {
+    *draw = allocate(draw_.setLayout);
+    *drawSkinned = allocate(drawSkinned_.setLayout);
+    gpu::DescriptorWriter d{*draw};
+    d.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_);
+    gpu::DescriptorWriter k{*drawSkinned};
+    k.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_);
+    if (shadowMap) {
+      d.sampledAt(10, options_.shadowSampler, shadowMap, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+      k.sampledAt(10, options_.shadowSampler, shadowMap, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    }
+    d.write(dev);
+    k.write(dev);
+    *impostor = VK_NULL_HANDLE;
+    if (!atlas_) return;
+    *impostor = allocate(impostor_.setLayout);
+    gpu::DescriptorWriter{*impostor}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_)
+        .ssbo(keyViews_).ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_)
+        .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorRows_).write(dev);
+  };
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
     countsReadback_.emplace_back(ctx_, sizeof(gpu::CrowdCountersGpu) + bucketCount_ * sizeof(gpu::DrawCommandGpu),
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kReadback);
-    const VkDescriptorSetLayout layouts[] = {cull_.setLayout, finalize_.setLayout,
-                                             blend_.setLayout, draw_.setLayout,
-                                             skin_.setLayout, drawSkinned_.setLayout,
-                                             impostor_.setLayout};
-    VkDescriptorSet sets[7];
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_;
-    ai.descriptorSetCount = atlas_ ? 7 : 6;
-    ai.pSetLayouts = layouts;
-    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets));
-    sets_.push_back({sets[0], sets[1], sets[2], sets[3], sets[4], sets[5],
-                     atlas_ ? sets[6] : VK_NULL_HANDLE});
+    Sets s{};
+    s.cull = allocate(cull_.setLayout);
+    s.finalize = allocate(finalize_.setLayout);
+    s.blend = allocate(blend_.setLayout);
+    s.skin = allocate(skin_.setLayout);
     const Buffer& frame = frames_.back();
-    gpu::DescriptorWriter{sets[0]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
+    gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
-    gpu::DescriptorWriter{sets[1]}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
+    gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
-    gpu::DescriptorWriter{sets[2]}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
+    gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
         .ssbo(palettes_).ssbo(slots_).write(dev);
-    gpu::DescriptorWriter{sets[3]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_)
-        .write(dev);
-    gpu::DescriptorWriter{sets[4]}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
+    gpu::DescriptorWriter{s.skin}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
         .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
-    gpu::DescriptorWriter{sets[5]}.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_).write(dev);
-    if (atlas_)
-      gpu::DescriptorWriter{sets[6]}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_).ssbo(keyViews_)
-          .ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_)
-          .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorRows_).write(dev);
+    graphicsSets(frame, shadows() ? options_.shadowMaps[i] : VK_NULL_HANDLE, &s.draw, &s.drawSkinned,
+                 &s.impostor);
+    if (shadows()) {
+      shadowFrames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                 MemoryDomain::kUpload);
+      graphicsSets(shadowFrames_.back(), options_.shadowMaps[i], &s.shadowDraw, &s.shadowSkinned,
+                   &s.shadowImpostor);
+    }
+    sets_.push_back(s);
   }
 }
 
@@ -419,6 +475,17 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
   f.options = glm::uvec4(atlas_ ? 2u : VANTAGE_NONE, 0, 0, 0);
+  if (shadows()) {
+    const CrowdShadow& sh = settings.shadow;
+    f.lightViewProj = sh.viewProj;
+    f.shadow = glm::vec4(sh.strength, sh.depthBias, sh.normalOffset, 0.0f);
+    // The shadow pass's frame: the same, seen from the light (the vertex shaders read viewProj,
+    // and the impostors face cameraPosition).
+    gpu::CrowdFrameGpu light = f;
+    light.viewProj = sh.viewProj;
+    light.cameraPosition = glm::vec4(sh.eye, camera.time);
+    std::memcpy(shadowFrames_[slot].mapped(), &light, sizeof light);
+  }
   std::memcpy(frames_[slot].mapped(), &f, sizeof f);
 }
 
@@ -506,16 +573,11 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
-  if (options_.skinning == CrowdSkinning::kCompute) {  // vertices are skinned already
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, drawSkinned_.pipeline);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, drawSkinned_.layout, 0, 1,
-                            &sets_[slot].drawSkinned, 0, nullptr);
-  } else {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, skinned ? draw_.pipeline : passThrough_);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &sets_[slot].draw,
-                            0, nullptr);
-  }
+void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
+                                  VkDescriptorSet meshSet, VkPipeline impostor,
+                                  VkDescriptorSet impostorSet) {
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, meshLayout, 0, 1, &meshSet, 0, nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   // One record per non-empty (archetype, LOD): lavapipe replays records on the CPU, so few and
   // large ones.
@@ -523,18 +585,38 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skin
                                 offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
                                 sizeof(gpu::DrawCommandGpu));
   if (atlas_) {  // far characters: one quad each, counted in drawCount.y
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.pipeline);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.layout, 0, 1,
-                            &sets_[slot].impostor, 0, nullptr);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.layout, 0, 1, &impostorSet,
+                            0, nullptr);
     vkCmdDrawIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
                            offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
                            bucketCount_, sizeof(gpu::DrawArraysCommandGpu));
   }
+}
+
+void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
+  const Sets& s = sets_[slot];
+  if (options_.skinning == CrowdSkinning::kCompute)  // vertices are skinned already
+    recordRecords(cb, drawSkinned_.pipeline, drawSkinned_.layout, s.drawSkinned, impostor_.pipeline,
+                  s.impostor);
+  else
+    recordRecords(cb, skinned ? draw_.pipeline : passThrough_, draw_.layout, s.draw,
+                  impostor_.pipeline, s.impostor);
   if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
     stamp(cb, timestamps_, 5 * slot + 4);
     timestampsOpen_[slot] = false;
     timestampsWritten_[slot] = true;
   }
+}
+
+void CrowdRenderer::recordShadow(VkCommandBuffer cb, std::uint32_t slot) {
+  assert(shadows());
+  const Sets& s = sets_[slot];
+  if (options_.skinning == CrowdSkinning::kCompute)
+    recordRecords(cb, shadowSkinned_, drawSkinned_.layout, s.shadowSkinned, shadowImpostor_,
+                  s.shadowImpostor);
+  else
+    recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, s.shadowImpostor);
 }
 
 bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
@@ -595,8 +677,11 @@ std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
       ai.pSetLayouts = &draw_.setLayout;
       VkDescriptorSet set;
       VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
-      gpu::DescriptorWriter{set}.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i])
-          .ssbo(naivePalettes_[i]).write(ctx_.device());
+      gpu::DescriptorWriter w{set};
+      w.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i]).ssbo(naivePalettes_[i]);
+      if (shadows())  // the same fragment shader as the GPU path
+        w.sampledAt(10, options_.shadowSampler, options_.shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+      w.write(ctx_.device());
       naiveSets_.push_back(set);
     }
   }

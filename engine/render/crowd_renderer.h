@@ -41,12 +41,28 @@ struct CrowdRenderOptions {
   // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
+  // The sun's shadow maps (render/scene_renderer.h), one per frame in flight, each in
+  // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
+  // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
+  std::vector<VkImageView> shadowMaps;
+  VkSampler shadowSampler = VK_NULL_HANDLE;
+};
+
+// The sun's shadow map for one frame: the crowd is drawn into it from the light (recordShadow)
+// and the colour pass samples it.
+struct CrowdShadow {
+  glm::mat4 viewProj{1.0f};  // world -> shadow map clip space (orthographic)
+  glm::vec3 eye{0.0f};       // a point far back along the light: impostors face it
+  float strength = 0.0f;     // 0: unshadowed
+  float depthBias = 0.0f;    // in shadow-map depth units
+  float normalOffset = 0.0f; // world units
 };
 
 struct CrowdFrameSettings {
   bool cull = true;  // off: every instance is visible (tests of the evaluation passes)
   LodThresholds lod;
   Lighting lighting;
+  CrowdShadow shadow;  // used when the renderer was given shadow maps
 };
 
 class CrowdRenderer {
@@ -81,6 +97,11 @@ class CrowdRenderer {
   // ceiling that `vantage bench` compares against (with compute skinning the draw already is
   // pass-through).
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned = true);
+  // Records the same records into the shadow map (inside depth-only dynamic rendering with
+  // kDepthFormat), seen from the light: the skinned poses of the colour pass, impostors facing
+  // the light and cut out by their alpha. After recordCompute; needs shadow maps.
+  void recordShadow(VkCommandBuffer cb, std::uint32_t slot);
+  bool shadows() const { return !options_.shadowMaps.empty(); }
 
   // What the last frame computed, for tests and tools (submits copies and waits).
   struct Readback {
@@ -143,6 +164,7 @@ class CrowdRenderer {
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   std::vector<gpu::Buffer> frames_;  // per frame in flight
+  std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light
   std::vector<gpu::Buffer> countsReadback_;  // per frame in flight: counters + bucket records
   std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
   std::vector<VkDescriptorSet> naiveSets_;
@@ -152,11 +174,18 @@ class CrowdRenderer {
   double timestampPeriodNs_ = 0.0;
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
   VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
+  // Depth-only, into the shadow map: draw_'s, drawSkinned_'s and impostor_'s layouts.
+  VkPipeline shadowDraw_ = VK_NULL_HANDLE, shadowSkinned_ = VK_NULL_HANDLE,
+             shadowImpostor_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
     VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned, impostor;
+    // The same graphics sets reading shadowFrames_ (allocated with shadow maps only).
+    VkDescriptorSet shadowDraw, shadowSkinned, shadowImpostor;
   };
   std::vector<Sets> sets_;
+  void recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
+                     VkDescriptorSet meshSet, VkPipeline impostor, VkDescriptorSet impostorSet);
 };
 
 }  // namespace vantage::render

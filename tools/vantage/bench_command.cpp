@@ -24,8 +24,8 @@
 #include "io/viewspace_json.h"
 #include "render/ceilings.h"
 #include "render/crowd_renderer.h"
+#include "render/scene_renderer.h"
 #include "render/target.h"
-#include "stands.h"
 
 namespace vantage::cli {
 namespace {
@@ -39,6 +39,7 @@ struct BenchOptions {
   std::string json, csv, png;
   bool frameTimes = false;        // -bt
   bool naive = true;
+  bool shadows = true;            // --no-shadows: without the sun's shadow pass
 };
 
 struct BenchResult {
@@ -97,6 +98,7 @@ Result<BenchOptions> parseOptions(const Args& args) {
   o.png = args.get("--png").value_or("");
   o.frameTimes = args.has("-bt");
   o.naive = !args.has("--no-naive");
+  o.shadows = !args.has("--no-shadows");
   return o;
 }
 
@@ -138,6 +140,7 @@ struct BenchScene {
   std::function<Status(Crowd&, std::uint32_t)> layout;  // places `count` instances
   std::function<GlobalCamera(float)> camera;
   const Character* stadium = nullptr;  // drawn with the crowd when set
+  Lighting lighting;
 };
 
 BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t count,
@@ -150,30 +153,29 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   if (auto st = scene.layout(crowd, count); !st) VANTAGE_WARN("%s", st.error().message.c_str());
   const VkExtent2D extent{o.size.width, o.size.height};
   gpu::FrameRing ring(gpu);
-  render::CrowdRenderOptions ro;
-  ro.skinning = skinning;
-  render::CrowdRenderer renderer(gpu, crowd, render::kOffscreenColorFormat, render::kDepthFormat,
-                                 ring.size(), ro);
+  render::SceneRenderOptions so;
+  so.crowd.skinning = skinning;
+  so.lighting = scene.lighting;
+  so.lighting.shadows = scene.lighting.shadows && o.shadows;
+  render::SceneRenderer sceneRenderer(gpu, crowd, scene.stadium, render::kOffscreenColorFormat,
+                                      render::kDepthFormat, ring.size(), so);
+  render::CrowdRenderer& renderer = sceneRenderer.crowd();
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
-  const glm::vec4 sky(0.42f, 0.50f, 0.60f, 1.0f);
+  const glm::vec4 sky(0.42f, 0.50f, 0.60f, 1.0f);  // the clear; the sky pass paints over it
   float t = 0.0f;
   std::vector<render::CrowdRenderer::PassTimes> passes;
   bool copyPixels = false;
-  std::unique_ptr<Stands> stands;
-  if (scene.stadium) stands = std::make_unique<Stands>(gpu, *scene.stadium, ring.size());
   auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
     render::CrowdRenderer::PassTimes p;
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
     const GlobalCamera cam = scene.camera(t);
-    renderer.update(slot.index, cam, extent, {});
+    sceneRenderer.update(slot.index, cam, extent);
     t += 1.0f / 30.0f;
-    renderer.recordCompute(slot.cmd, slot.index);
-    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
+    sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
-    if (stands) stands->draw(slot.cmd, slot.index);
-    renderer.recordDraw(slot.cmd, slot.index);
+    sceneRenderer.recordDraw(slot.cmd, slot.index);
     // Frames are drawn, not read back; the copy is made only for --png.
     if (copyPixels) targets[slot.index]->endAndCopy(slot.cmd);
     else targets[slot.index]->end(slot.cmd);
@@ -224,9 +226,10 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   }, std::max(5u, o.frames / 3), false);
   r.ceilingMs = percentile(ceiling, 0.5);
   if (o.naive) {
+    // The naive frames draw only the characters (the shadow map keeps the last GPU frame's).
     const auto naive = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
       const GlobalCamera cam = scene.camera(t);
-      renderer.update(slot.index, cam, extent, {});
+      sceneRenderer.update(slot.index, cam, extent);
       targets[slot.index]->begin(slot.cmd, sky);
       renderer.recordNaive(slot.cmd, slot.index, cam, extent);
       targets[slot.index]->end(slot.cmd);
@@ -254,7 +257,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   auto args = parse(argc, argv, 2,
                     {"--characters", "--frames", "--size", "--json", "--csv", "--png", "--device",
                      "-bw", "-br", "-bf"},
-                    {"-b", "-bt", "--validation", "--no-naive"});
+                    {"-b", "-bt", "--validation", "--no-naive", "--no-shadows"});
   if (!args) {
     std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", args.error().message.c_str());
     return kExitUsage;
@@ -285,6 +288,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     };
     scene.camera = [sc](float t) { return sc->camera(std::fmod(t, std::max(sc->duration(), 1e-3f))); };
     if (sc->hasStadium) scene.stadium = &sc->stadium;
+    scene.lighting = sc->lighting;
     if (!args->get("--characters")) options->counts = {loadedScene->layout.characters};
   } else {
     std::stringstream ss(args->positional[0]);

@@ -21,9 +21,8 @@
 #include "io/scene_json.h"
 #include "io/viewspace_json.h"
 #include "render/character_renderer.h"
-#include "render/crowd_renderer.h"
+#include "render/scene_renderer.h"
 #include "render/target.h"
-#include "stands.h"
 #include "viewspace/evaluator.h"
 
 namespace vantage::cli {
@@ -259,7 +258,7 @@ int runRender(int argc, char** argv) {
   render::CharacterRenderer renderer(gpu, *shot->character, target.colorFormat(),
                                      render::kDepthFormat, 1);
   renderer.update(0, shot->palette, shot->morphWeights,
-                  render::makeFrameUniforms(shot->camera, aspect, render::Lighting{}));
+                  render::makeFrameUniforms(shot->camera, aspect, Lighting{}));
   gpu.submitAndWait([&](VkCommandBuffer cb) {
     renderer.recordSkin(cb, 0);
     target.begin(cb, kBackground);
@@ -404,7 +403,7 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
                                              glm::vec3(-std::sin(0.3f * t), -0.2f, -std::cos(0.3f * t)));
     camera.target = center;
     renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
-                    render::makeFrameUniforms(camera, aspect, render::Lighting{}));
+                    render::makeFrameUniforms(camera, aspect, Lighting{}));
     renderer.recordSkin(slot.cmd, slot.index);
     begin();
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
@@ -418,18 +417,17 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, std::ui
   auto swapchain = gpu::Swapchain::create(gpu, window);
   if (!swapchain) return inputError(swapchain.error());
   gpu::FrameRing frames(gpu);
-  render::CrowdRenderer crowd(gpu, scene.crowd, (*swapchain)->format(), render::kDepthFormat, frames.size());
-  std::unique_ptr<Stands> stands;
-  if (scene.hasStadium) stands = std::make_unique<Stands>(gpu, scene.stadium, frames.size(), (*swapchain)->format());
+  render::SceneRenderOptions ro;
+  ro.lighting = scene.lighting;
+  render::SceneRenderer renderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr,
+                                 (*swapchain)->format(), render::kDepthFormat, frames.size(), ro);
   return windowLoop(gpu, window, **swapchain, frames, maxFrames, resizeAt,
                     [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
     const GlobalCamera cam = scene.camera(scene.cameraPath.startTime() + std::fmod(t, std::max(scene.duration(), 1e-3f)));
-    crowd.update(slot.index, cam, extent, {});
-    crowd.recordCompute(slot.cmd, slot.index);
-    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
+    renderer.update(slot.index, cam, extent);
+    renderer.recordBeforeRendering(slot.cmd, slot.index);
     begin();
-    if (stands) stands->draw(slot.cmd, slot.index);
-    crowd.recordDraw(slot.cmd, slot.index);
+    renderer.recordDraw(slot.cmd, slot.index);
   }, screenshot);
 }
 

@@ -15,9 +15,8 @@
 #include "gpu/commands.h"
 #include "gpu/image_io.h"
 #include "io/scene_json.h"
-#include "render/crowd_renderer.h"
+#include "render/scene_renderer.h"
 #include "render/target.h"
-#include "stands.h"
 
 namespace vantage::cli {
 namespace {
@@ -114,13 +113,14 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   if (!sink) return std::fprintf(stderr, "error: %s\n", sink.error().message.c_str()), kExitBadInput;
 
   gpu::FrameRing ring(gpu);
-  render::CrowdRenderer renderer(gpu, scene.crowd, render::kOffscreenColorFormat,
-                                 render::kDepthFormat, ring.size());
+  render::SceneRenderOptions ro;
+  ro.lighting = scene.lighting;
+  render::SceneRenderer sceneRenderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr,
+                                      render::kOffscreenColorFormat, render::kDepthFormat, ring.size(), ro);
+  render::CrowdRenderer& renderer = sceneRenderer.crowd();
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
-  std::unique_ptr<Stands> stands;
-  if (scene.hasStadium) stands = std::make_unique<Stands>(gpu, scene.stadium, ring.size());
   std::vector<std::int64_t> inSlot(ring.size(), -1);  // frame index last rendered in each slot
   std::vector<double> frameMs;
   std::vector<std::uint32_t> visible;
@@ -141,12 +141,10 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
     if (auto st = flush(slot.index); !st) return std::fprintf(stderr, "\nerror: %s\n", st.error().message.c_str()), kExitBadInput;
     const float t = scene.cameraPath.startTime() + float(f) / scene.fps;
     const GlobalCamera cam = scene.camera(std::min(t, scene.cameraPath.endTime()));
-    renderer.update(slot.index, cam, extent, {});
-    renderer.recordCompute(slot.cmd, slot.index);
-    if (stands) stands->record(slot.cmd, slot.index, cam, extent);
+    sceneRenderer.update(slot.index, cam, extent);
+    sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
-    if (stands) stands->draw(slot.cmd, slot.index);
-    renderer.recordDraw(slot.cmd, slot.index);
+    sceneRenderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
     ring.submit(slot);
     inSlot[slot.index] = f;

@@ -186,7 +186,7 @@ VANTAGE_CHECK_LAYOUT(InstanceStateGpu, 48);
 
 // One visible character's stencil: entries are (view, station, weight bits, beta bits).
 struct StencilGpu {
-  uvec4 header;  // x entry count, y instance index
+  uvec4 header;  // x entry count, y instance index, z dominant key pose (impostors only)
   uvec4 entries[VANTAGE_MAX_STENCIL];
 };
 VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
@@ -233,8 +233,34 @@ struct CrowdFrameGpu {
   vec4 ambientColor;
   vec4 skyColor;
   uvec4 options;        // x the level drawn as impostors (VANTAGE_NONE: none)
+  mat4 lightViewProj;   // world -> the sun's shadow map (uv = ndc.xy / 2 + 1/2, depth = ndc.z)
+  vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units)
 };
-VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 336);
+VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 416);
+
+// Static scenery (the stands, the pitch) and the sky: per-frame constants (uniform buffer).
+struct EnvironmentFrameGpu {
+  mat4 viewProj;
+  mat4 inverseViewProj;  // the sky's view rays
+  mat4 lightViewProj;    // as CrowdFrameGpu
+  vec4 cameraPosition;
+  vec4 lightDirection;   // xyz unit direction the light travels
+  vec4 lightColor;       // rgb, w intensity
+  vec4 ambientColor;
+  vec4 skyColor;         // hemisphere ambient from above
+  vec4 skyHorizon;       // the sky gradient's colours (linear)
+  vec4 skyZenith;
+  vec4 shadow;           // as CrowdFrameGpu
+};
+VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 320);
+
+// One world-space vertex of the static scenery (vertex pulling).
+struct EnvironmentVertexGpu {
+  vec4 position;  // xyz
+  vec4 normal;    // xyz
+  vec4 color;     // rgb linear base colour
+};
+VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 
 // Far characters as camera-facing impostors: one atlas tile per (key pose, yaw bin), rendered
 // at start-up from the character itself (render/impostor_atlas.h).

@@ -123,3 +123,21 @@ void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
     s.entries[i].w = floatBitsToUint(beta);
   }
 }
+
+// The stencil's dominant key pose: the heaviest entry's heavier bracketing station (what an
+// impostor shows). Written to s.header.z.
+uint dominantPose(CrowdArchetypeGpu arch, StencilGpu s) {
+  uint best = 0u;
+  float bestWeight = -1.0;
+  for (uint i = 0u; i < s.header.x; ++i) {
+    const float w = uintBitsToFloat(s.entries[i].z), beta = uintBitsToFloat(s.entries[i].w);
+    const KeyViewGpu k = keyViews[arch.offsets.x + s.entries[i].x];
+    const uint station = k.stations.x + s.entries[i].y + (beta > 0.5 && s.entries[i].y + 1u < k.stations.y ? 1u : 0u);
+    const float weight = w * max(beta, 1.0 - beta);
+    if (weight > bestWeight) {
+      bestWeight = weight;
+      best = floatBitsToUint(stations[station].distancePose.y);
+    }
+  }
+  return best;
+}

@@ -1,0 +1,113 @@
+#include "render/environment_renderer.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "anim/pose.h"
+#include "gpu/check.h"
+#include "vantage_shaders.h"
+
+namespace vantage::render {
+
+using gpu::Buffer;
+using gpu::MemoryDomain;
+
+EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* scenery,
+                                         VkFormat colorFormat, VkFormat depthFormat,
+                                         std::span<const VkImageView> shadowMaps,
+                                         VkSampler shadowSampler)
+    : ctx_(ctx) {
+  const VkDevice dev = ctx.device();
+  // World-space vertices with their material's base colour; LOD 0 only.
+  std::vector<gpu::EnvironmentVertexGpu> verts;
+  std::vector<std::uint32_t> indices;
+  if (scenery) {
+    const std::vector<SkinnedVertex> rest = restVertices(*scenery);
+    verts.resize(rest.size());
+    for (const Primitive& p : scenery->primitives) {
+      const glm::vec4 color = scenery->materials[p.material].baseColorFactor;
+      for (std::uint32_t v = p.firstVertex; v < p.firstVertex + p.vertexCount; ++v) {
+        verts[v] = {glm::vec4(rest[v].position, 1.0f), glm::vec4(rest[v].normal, 0.0f), color};
+        boundsMin_ = glm::min(boundsMin_, rest[v].position);
+        boundsMax_ = glm::max(boundsMax_, rest[v].position);
+      }
+      if (p.lod != 0) continue;
+      for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
+        indices.push_back(scenery->indices[i]);  // absolute
+    }
+  }
+  indexCount_ = std::uint32_t(indices.size());
+  if (verts.empty()) verts.resize(1);
+  if (indices.empty()) indices.resize(1);
+  vertices_ = gpu::uploadBuffer<gpu::EnvironmentVertexGpu>(ctx, verts, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  indices_ = gpu::uploadBuffer<std::uint32_t>(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+
+  constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT, kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
+  scenery_.device = dev;
+  scenery_.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVs | kFs},
+                                                  {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kVs},
+                                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
+  scenery_.layout = gpu::createPipelineLayout(dev, scenery_.setLayout, 0, 0);
+  gpu::GraphicsPipelineDesc desc;
+  desc.vertex = shaders::environment_vert;
+  desc.fragment = shaders::environment_frag;
+  desc.layout = scenery_.layout;
+  desc.colorFormat = colorFormat;
+  desc.depthFormat = depthFormat;
+  desc.cache = ctx.pipelineCache();
+  scenery_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  desc.vertex = shaders::sky_vert;
+  desc.fragment = shaders::sky_frag;
+  desc.depthWrite = false;
+  desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;  // the far plane, where nothing was drawn
+  sky_ = gpu::createGraphicsPipeline(dev, desc);
+
+  const auto slots = std::uint32_t(shadowMaps.size());
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots}};
+  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pci.maxSets = slots;
+  pci.poolSizeCount = 3;
+  pci.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
+  for (std::uint32_t i = 0; i < slots; ++i) {
+    frames_.emplace_back(ctx, sizeof(gpu::EnvironmentFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                         MemoryDomain::kUpload);
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = pool_;
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &scenery_.setLayout;
+    VkDescriptorSet set;
+    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+    gpu::DescriptorWriter{set}.ubo(frames_.back()).ssbo(vertices_)
+        .sampledAt(2, shadowSampler, shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+        .write(dev);
+    sets_.push_back(set);
+  }
+}
+
+EnvironmentRenderer::~EnvironmentRenderer() {
+  // The owner retires every frame that used these resources before destroying the renderer.
+  vkDestroyPipeline(ctx_.device(), sky_, nullptr);
+  vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  scenery_.destroy();
+}
+
+void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame) {
+  std::memcpy(frames_[slot].mapped(), &frame, sizeof frame);
+}
+
+void EnvironmentRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.layout, 0, 1, &sets_[slot], 0,
+                          nullptr);
+  if (indexCount_ > 0) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
+    vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cb, indexCount_, 1, 0, 0, 0);
+  }
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
+  vkCmdDraw(cb, 3, 1, 0, 0);
+}
+
+}  // namespace vantage::render

@@ -1,0 +1,151 @@
+#include "render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "crowd/reference.h"
+#include "gpu/check.h"
+#include "render/target.h"
+
+namespace vantage::render {
+
+SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Character* scenery,
+                             VkFormat colorFormat, VkFormat depthFormat,
+                             std::uint32_t framesInFlight, const SceneRenderOptions& options)
+    : ctx_(ctx), options_(options) {
+  const Lighting& l = options_.lighting;
+  const std::uint32_t size = l.shadows ? std::clamp<std::uint32_t>(l.shadowMapSize, 256, 8192) : 1;
+  std::vector<VkImageView> views;
+  for (std::uint32_t i = 0; i < framesInFlight; ++i) {
+    shadowMaps_.emplace_back(ctx, VkExtent2D{size, size}, kDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                             VK_IMAGE_ASPECT_DEPTH_BIT);
+    views.push_back(shadowMaps_.back().view());
+  }
+  // Depth comparison with linear filtering: 2x2 percentage-closer filtering.
+  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
+  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  sci.compareEnable = VK_TRUE;
+  sci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  VK_CHECK(vkCreateSampler(ctx.device(), &sci, nullptr, &shadowSampler_));
+
+  CrowdRenderOptions co = options_.crowd;
+  co.shadowMaps = views;
+  co.shadowSampler = shadowSampler_;
+  crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
+  environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
+                                                       shadowSampler_);
+  fitShadow(crowd);
+  if (!l.shadows) shadow_.strength = 0.0f;
+}
+
+SceneRenderer::~SceneRenderer() {
+  // The owner retires every frame that used these resources before destroying the renderer.
+  crowd_.reset();
+  environment_.reset();
+  vkDestroySampler(ctx_.device(), shadowSampler_, nullptr);
+}
+
+void SceneRenderer::fitShadow(const Crowd& crowd) {
+  // The box around every character's conservative bound and the scenery.
+  glm::vec3 lo = environment_->boundsMin(), hi = environment_->boundsMax();
+  for (const Instance& in : crowd.instances) {
+    const BoundingSphere s = worldBound(crowd.archetypes[in.archetype], in);
+    lo = glm::min(lo, s.center - s.radius);
+    hi = glm::max(hi, s.center + s.radius);
+  }
+  if (!(lo.x <= hi.x)) lo = hi = glm::vec3(0.0f);
+  const glm::vec3 center = 0.5f * (lo + hi);
+  const float radius = std::max(glm::length(hi - lo) * 0.5f, 1.0f);
+  const glm::vec3 dir = glm::normalize(options_.lighting.direction);
+  const glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  const glm::mat4 view = glm::lookAt(center - dir * (2.0f * radius), center, up);
+  // The box's corners in light view space give a tight orthographic box.
+  glm::vec3 vlo(INFINITY), vhi(-INFINITY);
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    const glm::vec3 v = glm::vec3(view * glm::vec4(corner, 1.0f));
+    vlo = glm::min(vlo, v);
+    vhi = glm::max(vhi, v);
+  }
+  // Right-handed view space looks down -z: near = -max z, far = -min z; depth 0..1 (Vulkan).
+  const glm::mat4 proj = glm::orthoRH_ZO(vlo.x, vhi.x, vlo.y, vhi.y, -vhi.z - 1.0f, -vlo.z + 1.0f);
+  shadow_.viewProj = proj * view;
+  shadow_.eye = center - dir * (1000.0f * radius);
+  shadow_.strength = options_.lighting.shadowStrength;
+  const float depthRange = (vhi.z - vlo.z) + 2.0f;
+  const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMaps_[0].extent().width);
+  shadow_.depthBias = 0.05f / depthRange;     // 5 cm
+  shadow_.normalOffset = 1.5f * texel;
+}
+
+void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport) {
+  CrowdFrameSettings settings;
+  settings.lod = options_.lod;
+  settings.lighting = options_.lighting;
+  settings.shadow = shadow_;
+  crowd_->update(slot, camera, viewport, settings);
+
+  const Lighting& l = options_.lighting;
+  const float aspect = float(viewport.width) / float(std::max(viewport.height, 1u));
+  gpu::EnvironmentFrameGpu f{};
+  f.viewProj = camera.projection(aspect) * camera.view();
+  f.inverseViewProj = glm::inverse(f.viewProj);
+  f.lightViewProj = shadow_.viewProj;
+  f.cameraPosition = glm::vec4(camera.position, camera.time);
+  f.lightDirection = glm::vec4(glm::normalize(l.direction), 0.0f);
+  f.lightColor = glm::vec4(l.color, l.intensity);
+  f.ambientColor = glm::vec4(l.ambient, 0.0f);
+  f.skyColor = glm::vec4(l.sky, 0.0f);
+  f.skyHorizon = glm::vec4(l.skyHorizon, 0.0f);
+  f.skyZenith = glm::vec4(l.skyZenith, 0.0f);
+  f.shadow = glm::vec4(shadow_.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
+  environment_->update(slot, f);
+}
+
+void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {
+  crowd_->recordCompute(cb, slot);
+  // The shadow pass. This slot's map was last sampled by the colour pass of the frame N slots
+  // ago: those reads finish before the clear (the layout change from UNDEFINED discards it).
+  const gpu::Image& map = shadowMaps_[slot];
+  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = map.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, map.extent()};
+  ri.layerCount = 1;
+  ri.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cb, &ri);
+  if (options_.lighting.shadows) {
+    const VkViewport viewport{0.0f, 0.0f, float(map.extent().width), float(map.extent().height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, map.extent()};
+    vkCmdSetViewport(cb, 0, 1, &viewport);
+    vkCmdSetScissor(cb, 0, 1, &scissor);
+    crowd_->recordShadow(cb, slot);
+  }
+  vkCmdEndRendering(cb);
+  // Depth writes finish before the colour pass samples the map.
+  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+void SceneRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
+  crowd_->recordDraw(cb, slot);
+  environment_->recordDraw(cb, slot);
+}
+
+}  // namespace vantage::render

@@ -1,0 +1,65 @@
+// A crowd scene's frame, as an application embeds it: the GPU crowd (render/crowd_renderer.h),
+// the static scenery it stands on with a sky (render/environment_renderer.h), and the sun's
+// shadow map, into which the crowd is drawn from the light with the same skinned poses as the
+// colour pass. Per frame:
+//
+//   update(slot, camera, extent)      constants (CPU)
+//   recordBeforeRendering(cb, slot)   crowd compute passes, then the shadow pass
+//   <begin dynamic rendering: colour + depth, formats given at construction>
+//   recordDraw(cb, slot)              crowd, scenery, sky (front to back: depth rejects the rest)
+//   <end rendering>
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "core/lighting.h"
+#include "crowd/crowd.h"
+#include "render/crowd_renderer.h"
+#include "render/environment_renderer.h"
+
+namespace vantage::render {
+
+struct SceneRenderOptions {
+  Lighting lighting;
+  CrowdRenderOptions crowd;  // its shadowMaps and shadowSampler are the scene's own
+  LodThresholds lod;
+};
+
+class SceneRenderer {
+ public:
+  // `crowd` and `scenery` (may be null) must outlive the renderer. Precondition as
+  // CrowdRenderer's: CrowdRenderer::checkLimits(ctx, crowd).
+  SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Character* scenery, VkFormat colorFormat,
+                VkFormat depthFormat, std::uint32_t framesInFlight, const SceneRenderOptions& options = {});
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  CrowdRenderer& crowd() { return *crowd_; }
+  const CrowdRenderer& crowd() const { return *crowd_; }
+  const EnvironmentRenderer& environment() const { return *environment_; }
+  const Lighting& lighting() const { return options_.lighting; }
+  // The sun's view: world -> shadow-map clip space, fitted once around the crowd and scenery.
+  const CrowdShadow& shadow() const { return shadow_; }
+
+  void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport);
+  void recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot);
+  void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
+
+ private:
+  void fitShadow(const Crowd& crowd);
+
+  gpu::Context& ctx_;
+  SceneRenderOptions options_;
+  CrowdShadow shadow_;
+  std::vector<gpu::Image> shadowMaps_;  // per frame in flight (1x1 without shadows)
+  VkSampler shadowSampler_ = VK_NULL_HANDLE;
+  std::unique_ptr<CrowdRenderer> crowd_;
+  std::unique_ptr<EnvironmentRenderer> environment_;
+};
+
+}  // namespace vantage::render

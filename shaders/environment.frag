@@ -1,0 +1,20 @@
+#version 460
+// The stands and the pitch: the vertex shader's lighting, the sun shadowed by the crowd.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(std140, set = 0, binding = 0) uniform Frame { EnvironmentFrameGpu frame; };
+layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
+
+#include "vantage/shadow.glsl"
+
+layout(location = 0) in vec3 inWorldPos;
+layout(location = 1) in vec3 inAmbient;
+layout(location = 2) in vec3 inSun;
+layout(location = 3) in vec3 inNormal;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+  const float lit = sunLight(shadowMap, inWorldPos, inNormal, frame.lightViewProj, frame.shadow);
+  outColor = vec4(inAmbient + inSun * lit, 1.0);
+}

@@ -1,0 +1,125 @@
+// A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
+// projects the character onto the scenery and nowhere else, and frames in flight through the
+// shadow pass, crowd, scenery and sky have no hazards (synchronization validation).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "crowd/stadium.h"
+#include "crowd_frame.h"
+#include "gpu/commands.h"
+#include "gpu_fixture.h"
+#include "io/viewspace_json.h"
+#include "render/scene_renderer.h"
+#include "render/target.h"
+
+namespace vantage {
+namespace {
+
+constexpr VkExtent2D kSize{192, 144};
+
+// One frame of `renderer` into an offscreen target, read back.
+std::vector<std::uint8_t> renderScene(gpu::Context& ctx, render::SceneRenderer& renderer,
+                                      const GlobalCamera& camera) {
+  render::OffscreenTarget target(ctx, kSize);
+  renderer.update(0, camera, kSize);
+  ctx.submitAndWait([&](VkCommandBuffer cb) {
+    renderer.recordBeforeRendering(cb, 0);
+    target.begin(cb, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    renderer.recordDraw(cb, 0);
+    target.endAndCopy(cb);
+  });
+  return target.pixels();
+}
+
+// Mean luminance (0..255) of the 3x3 pixels around the world point `p`.
+float luminanceAt(const std::vector<std::uint8_t>& px, const GlobalCamera& cam, const glm::vec3& p) {
+  const glm::vec4 clip = cam.projection(float(kSize.width) / float(kSize.height)) * cam.view() * glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  const int x = int((ndc.x * 0.5f + 0.5f) * float(kSize.width)), y = int((ndc.y * 0.5f + 0.5f) * float(kSize.height));
+  EXPECT_TRUE(x >= 1 && y >= 1 && x + 1 < int(kSize.width) && y + 1 < int(kSize.height)) << x << "," << y;
+  float sum = 0.0f;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const std::size_t i = 4 * (std::size_t(y + dy) * kSize.width + std::size_t(x + dx));
+      sum += 0.2126f * px[i] + 0.7152f * px[i + 1] + 0.0722f * px[i + 2];
+    }
+  return sum / 9.0f;
+}
+
+class SceneRender : public test::GpuTest {};
+
+TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
+  // One standing humanoid in the middle of the procedural pitch, the sun low from +x.
+  auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto archetype = makeArchetype(loaded->character, std::make_shared<const ViewSpace>(loaded->viewSpace),
+                                 loaded->stencil);
+  ASSERT_TRUE(archetype.ok()) << archetype.error().message;
+  Crowd crowd;
+  crowd.archetypes.push_back(*archetype);
+  crowd.instances.push_back(Instance{});
+  StadiumOptions so;
+  so.rows = 2;
+  const Character stadium = buildStadium(so);
+
+  GlobalCamera cam;
+  cam.position = {0.0f, 9.0f, 2.5f};
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  render::SceneRenderOptions lit, unshadowed;
+  lit.lighting.direction = glm::normalize(glm::vec3(-1.5f, -1.0f, 0.0f));
+  lit.lighting.shadowStrength = 1.0f;
+  unshadowed.lighting = lit.lighting;
+  unshadowed.lighting.shadows = false;
+  render::SceneRenderer withShadows(*ctx_, crowd, &stadium, render::kOffscreenColorFormat,
+                                    render::kDepthFormat, 1, lit);
+  render::SceneRenderer without(*ctx_, crowd, &stadium, render::kOffscreenColorFormat,
+                                render::kDepthFormat, 1, unshadowed);
+  const auto a = renderScene(*ctx_, withShadows, cam);
+  const auto b = renderScene(*ctx_, without, cam);
+
+  // Where the sun projects the chest (1.2 m up: the humanoid is 1.75 m tall) onto the pitch
+  // (y = 0): shadowed; the point as far on the sunny side: not. Both lie clear of the body
+  // seen from above (arms reach 0.9 m).
+  const glm::vec3 chest(0.0f, 1.2f, 0.0f);
+  const glm::vec3 d = lit.lighting.direction;
+  const glm::vec3 shadow = chest + d * (chest.y / -d.y);
+  const glm::vec3 sunny = glm::vec3(-shadow.x, 0.0f, -shadow.z);
+  ASSERT_GT(glm::length(glm::vec2(shadow.x, shadow.z)), 1.2f);
+  EXPECT_LT(luminanceAt(a, cam, shadow), 0.8f * luminanceAt(b, cam, shadow));
+  EXPECT_NEAR(luminanceAt(a, cam, sunny), luminanceAt(b, cam, sunny), 2.0f);
+  // Far from the character the two frames agree too: no self-shadowing of the pitch.
+  EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
+}
+
+class SceneRenderSync : public test::GpuTest {
+ protected:
+  bool syncValidation() const override { return true; }
+};
+
+TEST_F(SceneRenderSync, FramesInFlightHaveNoHazards) {
+  const Scene scene = test::loadWaveScene(400);
+  ASSERT_TRUE(scene.hasStadium);
+  gpu::FrameRing frames(*ctx_);
+  render::SceneRenderOptions options;
+  options.lighting = scene.lighting;
+  options.lighting.shadowMapSize = 256;
+  render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, frames.size(), options);
+  std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
+  for (std::uint32_t i = 0; i < frames.size(); ++i)
+    targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, VkExtent2D{96, 64}));
+  for (int f = 0; f < 6; ++f) {
+    gpu::FrameSlot& slot = frames.begin();
+    renderer.update(slot.index, scene.camera(0.3f * float(f)), {96, 64});
+    renderer.recordBeforeRendering(slot.cmd, slot.index);
+    targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
+    renderer.recordDraw(slot.cmd, slot.index);
+    targets[slot.index]->endAndCopy(slot.cmd);
+    frames.submit(slot);
+  }
+  frames.waitAll();
+}
+
+}  // namespace
+}  // namespace vantage
