@@ -17,6 +17,8 @@ layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outColor;
 
+#include "vantage/lod_colors.glsl"
+
 
 void main() {
   const uvec2 entry = drawList[gl_InstanceIndex];
@@ -42,5 +44,7 @@ void main() {
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;
   outColor = unpackUnorm4x8(v.joints.z).rgb * inst.tint.rgb;
+  // The draw list holds options.z entries per bucket (archetype * VANTAGE_MAX_LODS + lod).
+  if (frame.options.w != 0u) outColor = lodColor((uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
   gl_Position = frame.viewProj * world;
 }

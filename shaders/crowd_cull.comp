@@ -32,7 +32,12 @@ void main() {
   const uint index = gl_GlobalInvocationID.x;
   if (index >= frame.counts.x) return;
   const InstanceGpu inst = instances[index];
-  const CrowdArchetypeGpu arch = archetypes[inst.info.x];
+  CrowdArchetypeGpu arch = archetypes[inst.info.x];
+  if (frame.options.y != 0u) {  // the viewer's r and weighting mode, for every archetype
+    arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
+    const uint mode = frame.options.y >> 8;
+    if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
+  }
   const mat4 placement = inst.placement;
 
   // Cull: the bound sphere against the six planes (conservative).

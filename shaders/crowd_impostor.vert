@@ -16,6 +16,8 @@ layout(set = 0, binding = 8) uniform sampler2D atlasForSize;  // the atlas; only
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;
 
+#include "vantage/lod_colors.glsl"
+
 void main() {
   // Six vertices per character (two triangles), all characters of the bucket in one instance.
   const uvec2 entry = drawList[uint(gl_VertexIndex) / 6u];
@@ -47,6 +49,6 @@ void main() {
   const vec2 lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row) / float(imp.rows.y)) + inset;
   const vec2 hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row + 1u) / float(imp.rows.y)) - inset;
   outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
-  outTint = inst.tint.rgb;
+  outTint = frame.options.w != 0u ? lodColor(2u) : inst.tint.rgb;
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

@@ -12,6 +12,8 @@ layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outColor;
 
+#include "vantage/lod_colors.glsl"
+
 void main() {
   // gl_VertexIndex is local to the level (vertexOffset 0): the character's skinned copy.
   const CrowdSlotGpu s = slots[drawList[gl_InstanceIndex].y];
@@ -19,5 +21,6 @@ void main() {
   outWorldPos = v.position.xyz;
   outNormal = v.normal.xyz;
   outColor = unpackUnorm4x8(floatBitsToUint(v.position.w)).rgb;
+  if (frame.options.w != 0u) outColor = lodColor(s.info.y % VANTAGE_MAX_LODS);  // y: the bucket
   gl_Position = frame.viewProj * vec4(v.position.xyz, 1.0);
 }

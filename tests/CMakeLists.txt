@@ -41,7 +41,7 @@ add_test(NAME schema.scene_samples
 set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation schema.scene_samples
                      PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
-vantage_add_test(vantage_scene_tests SOURCES scene_test.cpp DEPENDS vantage_io LABELS cpu)
+vantage_add_test(vantage_scene_tests SOURCES scene_test.cpp DEPENDS vantage_io vantage_crowd LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_wave_tests SOURCES wave_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
@@ -69,7 +69,11 @@ if(XVFB_RUN)
   add_test(NAME cli.view_scene_xvfb
            COMMAND bash ${cli_script} view_scene_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-  set_tests_properties(cli.view_window_xvfb cli.view_scene_xvfb PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
+  add_test(NAME cli.view_viewspace_xvfb
+           COMMAND bash ${cli_script} view_viewspace_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
+                   ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  set_tests_properties(cli.view_window_xvfb cli.view_scene_xvfb cli.view_viewspace_xvfb
+                       PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
 endif()
 
 vantage_add_test(vantage_humanoid_tests SOURCES humanoid_test.cpp DEPENDS vantage_humanoid vantage_asset LABELS cpu)

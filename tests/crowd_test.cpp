@@ -151,6 +151,54 @@ TEST_F(GpuCrowd, MappingStencilsAndPalettesMatchCpuReferenceForTenThousandCharac
   }
 }
 
+// The viewer's override of r and the weighting mode: the GPU's stencils are the CPU's with those
+// options (barycentric only for archetypes with a hull; the others keep their own mode).
+TEST_F(GpuCrowd, StencilOverrideMatchesCpuWithThoseOptions) {
+  const Crowd crowd = randomCrowd(400, 23);
+  render::CrowdRenderOptions options;
+  options.impostors = false;
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
+  GlobalCamera cam;
+  cam.position = {20.0f, 12.0f, 35.0f};
+  cam.time = 0.7f;
+  for (const StencilOptions override : {StencilOptions{2, WeightingMode::kPlainInverseDistance},
+                                        StencilOptions{3, WeightingMode::kBarycentric}}) {
+    render::CrowdFrameSettings settings;
+    settings.cull = false;
+    settings.stencil = override;
+    const auto rb = frame(renderer, cam, settings);
+    ASSERT_EQ(rb.counters.visible.x, crowd.instances.size());
+    float worst = 0.0f;
+    std::uint32_t barycentric = 0;
+    for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+      const gpu::StencilGpu& g = rb.stencils[slot];
+      const Archetype& a = crowd.archetypes[crowd.instances[g.header.y].archetype];
+      StencilOptions o = a.stencil;
+      o.r = override.r;
+      if (override.mode != WeightingMode::kBarycentric || a.viewSpace->isSingleViewSphere()) o.mode = override.mode;
+      barycentric += o.mode == WeightingMode::kBarycentric;
+      const gpu::InstanceStateGpu& st = rb.states[g.header.y];
+      const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance),
+                             st.directionDistance.w, st.lookAtTime.w};
+      const BlendStencil cpu = computeStencil(*a.viewSpace, local, o);
+      ASSERT_EQ(g.header.x, cpu.count) << "slot " << slot;
+      for (std::uint32_t e = 0; e < cpu.count; ++e) {
+        float w;
+        std::memcpy(&w, &g.entries[e].z, 4);
+        float cw = 0.0f;
+        for (std::uint32_t c = 0; c < cpu.count; ++c)
+          if (cpu.entries[c].view == g.entries[e].x) cw = cpu.entries[c].weight;
+        worst = std::max(worst, std::abs(w - cw));
+      }
+    }
+    EXPECT_LE(worst, 1e-4f);
+    if (override.mode == WeightingMode::kBarycentric) {
+      EXPECT_GT(barycentric, 0u);  // some archetypes have a hull, some do not
+      EXPECT_LT(barycentric, crowd.instances.size());
+    }
+  }
+}
+
 // One character per case, seen by a camera at the origin looking down -Z (60 degree fov).
 struct CullCase {
   const char* name;

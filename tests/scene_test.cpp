@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "crowd/picking.h"
 #include "crowd/reference.h"
 #include "io/scene_json.h"
+#include "viewspace/evaluator.h"
 
 namespace vantage {
 namespace {
@@ -128,6 +130,59 @@ TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {
   ASSERT_FALSE(scene.ok());
   EXPECT_NE(scene.error().message.find("camera.keys: a camera path needs at least 2 keyframes"),
             std::string::npos) << scene.error().message;
+}
+
+// The centroid of an instance's CPU-posed LOD-0 vertices in world space (inside the torso).
+glm::vec3 posedCentroid(const Crowd& crowd, const Instance& in, const GlobalCamera& cam) {
+  const Archetype& a = crowd.archetypes[in.archetype];
+  Evaluation e;
+  prepareEvaluation(*a.character, e);
+  evaluate(*a.character, *a.viewSpace, mapCamera(crowd, in, cam), a.stencil, e);
+  std::vector<SkinnedVertex> verts(a.character->vertices.size());
+  skinVertices(*a.character, e.pose, e.palette, verts);
+  glm::vec3 sum(0.0f);
+  for (const SkinnedVertex& v : verts) sum += v.position;
+  return glm::vec3(placementMatrix(in) * glm::vec4(sum / float(verts.size()), 1.0f));
+}
+
+TEST(Picking, PicksTheFrontCharacterTheRayHitsAndNothingBesideIt) {
+  // Two spectators of the wave scene, one 3 m behind the other, facing the camera.
+  Scene scene = loadScene(kWave + "/rigid_scene.json").value();
+  Crowd crowd;
+  crowd.archetypes = scene.crowd.archetypes;
+  crowd.instances.resize(2);
+  crowd.instances[1].position = {0.0f, 0.0f, -3.0f};
+  GlobalCamera cam;
+  cam.position = {0.0f, 1.2f, 10.0f};
+  cam.lookAt = {0.0f, 0.8f, 0.0f};
+  const glm::vec3 front = posedCentroid(crowd, crowd.instances[0], cam);
+  const glm::vec3 back = posedCentroid(crowd, crowd.instances[1], cam);
+
+  auto at = [&](const glm::vec3& target) {
+    return pickCharacter(crowd, cam, cam.position, glm::normalize(target - cam.position));
+  };
+  ASSERT_TRUE(at(front).has_value());
+  EXPECT_EQ(at(front)->instance, 0u);
+  EXPECT_LT(at(front)->distance, glm::length(front - cam.position));  // the surface, before the centre
+  // Toward the one behind, through the front one: the front one.
+  ASSERT_TRUE(at(back).has_value());
+  EXPECT_EQ(at(back)->instance, 0u);
+  // Straight down onto the one behind: that one.
+  const auto fromAbove = pickCharacter(crowd, cam, back + glm::vec3(0.0f, 8.0f, 0.0f), {0.0f, -1.0f, 0.0f});
+  ASSERT_TRUE(fromAbove.has_value());
+  EXPECT_EQ(fromAbove->instance, 1u);
+  // Inside both bounds (radius over a metre) but beside the bodies: nothing.
+  const float radius = worldBound(crowd.archetypes[0], crowd.instances[0]).radius;
+  ASSERT_GT(radius, 0.9f);
+  EXPECT_FALSE(pickCharacter(crowd, cam, front + glm::vec3(0.75f, 6.0f, 0.0f), {0.0f, -1.0f, 0.0f}).has_value());
+  // The sky: nothing.
+  EXPECT_FALSE(at(cam.position + glm::vec3(0.0f, 10.0f, -1.0f)).has_value());
+
+  // The ray through a pixel: the centre pixel looks at the look-at point.
+  glm::vec3 o, d;
+  pixelRay(cam, 99.5f, 49.5f, 200.0f, 100.0f, &o, &d);
+  EXPECT_NEAR(glm::dot(d, glm::normalize(cam.lookAt - cam.position)), 1.0f, 1e-4f);
+  EXPECT_LT(glm::length(o - cam.position), cam.nearPlane * 1.5f);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ class Swapchain {
   VkExtent2D extent() const { return extent_; }
   VkImage image(std::uint32_t i) const { return images_[i]; }
   VkImageView view(std::uint32_t i) const { return views_[i]; }
+  std::uint32_t imageCount() const { return static_cast<std::uint32_t>(images_.size()); }
   // Signalled by the frame that renders image i and waited on by its present: one per image, so
   // a semaphore is never re-signalled while an earlier present of another frame still waits.
   VkSemaphore renderFinished(std::uint32_t i) const { return renderFinished_[i]; }

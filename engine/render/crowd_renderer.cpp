@@ -474,7 +474,10 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.lightColor = glm::vec4(l.color, l.intensity);
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
-  f.options = glm::uvec4(atlas_ ? 2u : VANTAGE_NONE, 0, 0, 0);
+  const std::uint32_t stencil =
+      settings.stencil ? std::clamp(settings.stencil->r, 1u, 255u) | std::uint32_t(settings.stencil->mode) << 8 : 0u;
+  f.options = glm::uvec4(atlas_ ? 2u : VANTAGE_NONE, stencil, std::max(instanceCount_, 1u),
+                         settings.lodColors ? 1u : 0u);
   if (shadows()) {
     const CrowdShadow& sh = settings.shadow;
     f.lightViewProj = sh.viewProj;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -63,6 +64,10 @@ struct CrowdFrameSettings {
   LodThresholds lod;
   Lighting lighting;
   CrowdShadow shadow;  // used when the renderer was given shadow maps
+  // The viewer's controls: every archetype's r and weighting mode (barycentric only where the
+  // view space has a hull), and colouring by LOD.
+  std::optional<StencilOptions> stencil;
+  bool lodColors = false;
 };
 
 class CrowdRenderer {

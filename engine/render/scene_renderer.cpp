@@ -39,7 +39,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
                                                        shadowSampler_);
   fitShadow(crowd);
-  if (!l.shadows) shadow_.strength = 0.0f;
+  drawShadows_.assign(framesInFlight, false);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -82,11 +82,16 @@ void SceneRenderer::fitShadow(const Crowd& crowd) {
   shadow_.normalOffset = 1.5f * texel;
 }
 
-void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport) {
+void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
+                           const SceneFrameSettings& frame) {
+  drawShadows_[slot] = options_.lighting.shadows && frame.shadows;
   CrowdFrameSettings settings;
   settings.lod = options_.lod;
   settings.lighting = options_.lighting;
   settings.shadow = shadow_;
+  if (!drawShadows_[slot]) settings.shadow.strength = 0.0f;
+  settings.stencil = frame.stencil;
+  settings.lodColors = frame.lodColors;
   crowd_->update(slot, camera, viewport, settings);
 
   const Lighting& l = options_.lighting;
@@ -102,7 +107,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.skyColor = glm::vec4(l.sky, 0.0f);
   f.skyHorizon = glm::vec4(l.skyHorizon, 0.0f);
   f.skyZenith = glm::vec4(l.skyZenith, 0.0f);
-  f.shadow = glm::vec4(shadow_.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
+  f.shadow = glm::vec4(settings.shadow.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
   environment_->update(slot, f);
 }
 
@@ -127,7 +132,7 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
   ri.layerCount = 1;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cb, &ri);
-  if (options_.lighting.shadows) {
+  if (drawShadows_[slot]) {
     const VkViewport viewport{0.0f, 0.0f, float(map.extent().width), float(map.extent().height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, map.extent()};
     vkCmdSetViewport(cb, 0, 1, &viewport);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -27,6 +28,13 @@ struct SceneRenderOptions {
   Lighting lighting;
   CrowdRenderOptions crowd;  // its shadowMaps and shadowSampler are the scene's own
   LodThresholds lod;
+};
+
+// Per-frame choices of an interactive viewer (render/crowd_renderer.h CrowdFrameSettings).
+struct SceneFrameSettings {
+  std::optional<StencilOptions> stencil;  // every archetype's r and weighting mode
+  bool lodColors = false;
+  bool shadows = true;  // false: the shadow map is cleared, not drawn (when built with shadows)
 };
 
 class SceneRenderer {
@@ -46,7 +54,8 @@ class SceneRenderer {
   // The sun's view: world -> shadow-map clip space, fitted once around the crowd and scenery.
   const CrowdShadow& shadow() const { return shadow_; }
 
-  void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport);
+  void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
+              const SceneFrameSettings& settings = {});
   void recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot);
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
 
@@ -56,6 +65,7 @@ class SceneRenderer {
   gpu::Context& ctx_;
   SceneRenderOptions options_;
   CrowdShadow shadow_;
+  std::vector<bool> drawShadows_;  // per slot: this frame draws the shadow map
   std::vector<gpu::Image> shadowMaps_;  // per frame in flight (1x1 without shadows)
   VkSampler shadowSampler_ = VK_NULL_HANDLE;
   std::unique_ptr<CrowdRenderer> crowd_;

@@ -124,16 +124,28 @@ PY
     grep -qE 'presented 40 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
       fail "no swapchain recreation after resize" ;;
   view_scene_xvfb)
-    # The crowd scene in a window on a virtual X server: frames in flight, a resize, validation on.
+    # The crowd scene in a window on a virtual X server: frames in flight, a resize, the ImGui
+    # panel, a click on the stands that picks a character (Embree), validation on.
     scene=$(dirname "$assets")/mexican_wave/scene.json
-    xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 320x180 --frames 20 \
-      --resize-at 8 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null || fail "exit code $?"
+    xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 640x360 --frames 20 \
+      --resize-at 8 --click 420,190 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null ||
+      fail "exit code $?"
     grep -qE 'presented 20 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
       fail "no swapchain recreation after resize"
+    grep -qE 'picked character [0-9]+' "$err" || fail "the click picked no character"
     # The screenshot of the last presented frame shows the crowd: a blank 480x360 frame
     # compresses to a few KB, thousands of characters do not.
     head -c 8 "$work/window.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "screenshot is not a PNG"
     [ "$(stat -c %s "$work/window.png")" -gt 20000 ] || fail "the window screenshot looks empty" ;;
+  view_viewspace_xvfb)
+    # A view space in a window: the camera orbits as if dragged (the pose and stencil follow),
+    # the envelope, key viewpoints and traced path drawn over it; validation on.
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$vs" --size 480x360 --frames 24 --orbit 4 \
+      --validation --screenshot "$work/viewspace.png" >"$out" 2>"$err" </dev/null || fail "exit code $?"
+    grep -qE 'presented 24 frames' "$err" || fail "frames not presented"
+    head -c 8 "$work/viewspace.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "screenshot is not a PNG"
+    [ "$(stat -c %s "$work/viewspace.png")" -gt 20000 ] || fail "the window screenshot looks empty" ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

@@ -1,5 +1,8 @@
 #include "commands.h"
 
+#include "app.h"
+#include "viewer.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,44 +30,6 @@
 
 namespace vantage::cli {
 namespace {
-
-const glm::vec4 kBackground{0.42f, 0.50f, 0.60f, 1.0f};  // linear; a soft blue-grey
-
-int usageError(const std::string& command, const std::string& message) {
-  std::fprintf(stderr, "vantage %s: %s (see vantage --help)\n", command.c_str(), message.c_str());
-  return kExitUsage;
-}
-
-int inputError(const Error& e) {
-  std::fprintf(stderr, "error: %s\n", e.message.c_str());
-  return kExitBadInput;
-}
-
-// With --validation, any validation message fails the command (it is a bug, reported as such).
-int validationResult(const gpu::Context& gpu) {
-  const std::uint32_t n = gpu.validationMessageCount();
-  if (n == 0) return kExitOk;
-  std::fprintf(stderr, "error: %u Vulkan validation message(s) (see above)\n", n);
-  return kExitBadInput;
-}
-
-const std::vector<std::string> kGpuFlags = {"--device"};
-
-Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {
-  gpu::ContextOptions options;
-  options.device = args.get("--device").value_or("");
-  const char* env = std::getenv("VANTAGE_VALIDATION");
-  options.validation = args.has("--validation") || (env && *env && std::string(env) != "0");
-  options.presentation = presentation;
-  options.pipelineCachePath = gpu::defaultPipelineCachePath();
-  auto ctx = gpu::Context::create(options);
-  if (ctx) {
-    const gpu::DeviceInfo& info = (*ctx)->info();
-    VANTAGE_INFO("device: %s (%s, %s)", info.name.c_str(), info.driverName.c_str(),
-                 info.driverVersion.c_str());
-  }
-  return ctx;
-}
 
 // Which clip --clip names: an index or a name; no flag means clip 0 (if any).
 Result<std::uint32_t> chooseClip(const Character& c, const Args& args) {
@@ -298,90 +263,6 @@ int runDevices(int argc, char** argv) {
 
 namespace {
 
-// What a window frame draws. `record` gets the frame slot, the swapchain extent, the time since
-// start and `begin`, which begins rendering into the acquired image: passes outside rendering
-// (compute) go before calling it, draws after.
-using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const std::function<void()>& begin)>;
-
-// The window loop: frames in flight, swapchain recreation on resize, no device idling.
-// With `screenshot` set and a frame limit, the last frame is also copied out and written as PNG.
-int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::FrameRing& frames,
-               std::uint32_t maxFrames, std::uint32_t resizeAt, const RecordFrame& record,
-               const std::string& screenshot) {
-  std::vector<gpu::Image> depth;  // one per frame slot, sized to the swapchain
-  gpu::Buffer shot;
-  VkExtent2D shotExtent{};
-  Stopwatch clock;
-  std::uint32_t presented = 0;
-  while (!glfwWindowShouldClose(window) && (maxFrames == 0 || presented < maxFrames)) {
-    glfwPollEvents();
-    if (resizeAt && presented == resizeAt) glfwSetWindowSize(window, 480, 360);
-    gpu::FrameSlot& slot = frames.begin();
-    std::uint32_t imageIndex = 0;
-    if (!sc.acquire(slot.imageAcquired, &imageIndex)) continue;  // recreated or minimised
-    if (depth.size() != frames.size() || depth[slot.index].extent().width != sc.extent().width ||
-        depth[slot.index].extent().height != sc.extent().height) {
-      depth.resize(frames.size());
-      depth[slot.index] = gpu::Image(gpu, sc.extent(), render::kDepthFormat,
-                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                     VK_IMAGE_ASPECT_DEPTH_BIT);
-    }
-    const gpu::Image& d = depth[slot.index];
-    record(slot, sc.extent(), static_cast<float>(clock.elapsedMs() * 1e-3), [&] {
-      render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), d.handle(),
-                             d.view(), sc.extent(), kBackground);
-    });
-    vkCmdEndRendering(slot.cmd);
-    VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    VkAccessFlags2 access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    if (!screenshot.empty() && sc.readable() && maxFrames && presented + 1 == maxFrames) {
-      shotExtent = sc.extent();
-      shot = gpu::Buffer(gpu, VkDeviceSize{shotExtent.width} * shotExtent.height * 4,
-                         VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::kReadback);
-      // Colour writes finish before the copy reads the image.
-      gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT, layout,
-                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage, access,
-                        VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-      VkBufferImageCopy region{};
-      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      region.imageExtent = {shotExtent.width, shotExtent.height, 1};
-      vkCmdCopyImageToBuffer(slot.cmd, sc.image(imageIndex), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                             shot.handle(), 1, &region);
-      // The copy lands before the host reads it after the final fence.
-      gpu::memoryBarrier(slot.cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-      layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-      stage = VK_PIPELINE_STAGE_2_COPY_BIT;
-      access = 0;  // a read: nothing to make available
-    }
-    // Writes (or the screenshot's read) finish before the presentation engine reads the image.
-    gpu::imageBarrier(slot.cmd, sc.image(imageIndex), VK_IMAGE_ASPECT_COLOR_BIT, layout,
-                      VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, stage, access, VK_PIPELINE_STAGE_2_NONE, 0);
-    frames.submit(slot, sc.renderFinished(imageIndex));
-    sc.present(imageIndex, sc.renderFinished(imageIndex));
-    ++presented;
-  }
-  frames.waitAll();
-  VANTAGE_INFO("presented %u frames in %.1f ms, %u swapchain recreations", presented,
-               clock.elapsedMs(), sc.recreateCount());
-  if (!screenshot.empty()) {
-    if (!shot.mapped()) return inputError(Error{screenshot + ": no frame could be copied out of this window"});
-    shot.invalidate();
-    std::vector<std::uint8_t> px(static_cast<const std::uint8_t*>(shot.mapped()),
-                                 static_cast<const std::uint8_t*>(shot.mapped()) + shot.size());
-    const bool bgra = sc.format() == VK_FORMAT_B8G8R8A8_SRGB || sc.format() == VK_FORMAT_B8G8R8A8_UNORM;
-    for (std::size_t i = 0; i < px.size(); i += 4) {
-      if (bgra) std::swap(px[i], px[i + 2]);
-      px[i + 3] = 255;
-    }
-    if (auto st = gpu::writePng(screenshot, shotExtent.width, shotExtent.height, px); !st)
-      return inputError(st.error());
-    VANTAGE_INFO("wrote %s", screenshot.c_str());
-  }
-  return validationResult(gpu);
-}
-
 // One character playing its clip, the camera circling it.
 int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& character,
                   std::uint32_t clip, std::uint32_t maxFrames, std::uint32_t resizeAt,
@@ -410,33 +291,12 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
   }, screenshot);
 }
 
-// A crowd scene playing along its camera path (looping), with its stands.
-int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, std::uint32_t maxFrames,
-              std::uint32_t resizeAt, const std::string& screenshot) {
-  if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st) return inputError(st.error());
-  auto swapchain = gpu::Swapchain::create(gpu, window);
-  if (!swapchain) return inputError(swapchain.error());
-  gpu::FrameRing frames(gpu);
-  render::SceneRenderOptions ro;
-  ro.lighting = scene.lighting;
-  render::SceneRenderer renderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr,
-                                 (*swapchain)->format(), render::kDepthFormat, frames.size(), ro);
-  return windowLoop(gpu, window, **swapchain, frames, maxFrames, resizeAt,
-                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
-    const GlobalCamera cam = scene.camera(scene.cameraPath.startTime() + std::fmod(t, std::max(scene.duration(), 1e-3f)));
-    renderer.update(slot.index, cam, extent);
-    renderer.recordBeforeRendering(slot.cmd, slot.index);
-    begin();
-    renderer.recordDraw(slot.cmd, slot.index);
-  }, screenshot);
-}
-
 }  // namespace
 
 int runView(int argc, char** argv) {
   auto args = parse(argc, argv, 2,
                     {"--clip", "--size", "--frames", "--device", "--resize-at", "--asset-root",
-                     "--screenshot"},
+                     "--screenshot", "--click", "--orbit"},
                     {"--validation"});
   if (!args) return usageError("view", args.error().message);
   if (args->positional.size() != 1) return usageError("view", "expected one INPUT file");
@@ -457,8 +317,24 @@ int runView(int argc, char** argv) {
     if (!v) return usageError("view", v.error().message);
     resizeAt = *v;
   }
-  // A crowd scene, or one character.
+  ViewerOptions vo;
+  vo.maxFrames = maxFrames;
+  vo.resizeAt = resizeAt;
+  vo.screenshot = args->get("--screenshot").value_or("");
+  if (!vo.screenshot.empty() && !maxFrames) return usageError("view", "--screenshot needs --frames N");
+  if (auto c = args->get("--click")) {  // test hook: a click at this pixel on frame 2
+    auto v = parseVec3("--click", *c + ",0");
+    if (!v) return usageError("view", "--click: expected X,Y");
+    vo.click = glm::vec2(*v);
+  }
+  if (auto o = args->get("--orbit")) {  // test hook: orbit this many degrees per frame
+    auto v = parseFloat("--orbit", *o);
+    if (!v) return usageError("view", v.error().message);
+    vo.orbitDegreesPerFrame = *v;
+  }
+  // A crowd scene, a view space, or one character.
   std::optional<Scene> scene;
+  std::optional<LoadedViewSpace> viewSpace;
   std::optional<Character> character;
   std::uint32_t clip = kNoIndex;
   if (looksLikeScene(args->positional[0])) {
@@ -467,6 +343,12 @@ int runView(int argc, char** argv) {
     auto s = loadScene(args->positional[0], so);
     if (!s) return inputError(s.error());
     scene = std::move(s).value();
+  } else if (isJson(args->positional[0])) {
+    ViewSpaceLoadOptions vso;
+    vso.assetRoot = args->get("--asset-root").value_or("");
+    auto v = loadViewSpace(args->positional[0], vso);
+    if (!v) return inputError(v.error());
+    viewSpace = std::move(v).value();
   } else {
     auto c = loadCharacter(args->positional[0]);
     if (!c) return inputError(c.error());
@@ -486,10 +368,9 @@ int runView(int argc, char** argv) {
   } else {
     auto ctx = makeContext(*args, true);
     if (!ctx) code = inputError(ctx.error());
-    const std::string shotPath = args->get("--screenshot").value_or("");
-    if (!shotPath.empty() && !maxFrames) code = usageError("view", "--screenshot needs --frames N");
-    else if (scene) code = viewScene(**ctx, window, *scene, maxFrames, resizeAt, shotPath);
-    else code = viewCharacter(**ctx, window, *character, clip, maxFrames, resizeAt, shotPath);
+    else if (scene) code = viewScene(**ctx, window, *scene, vo);
+    else if (viewSpace) code = viewViewSpace(**ctx, window, *viewSpace, vo);
+    else code = viewCharacter(**ctx, window, *character, clip, maxFrames, resizeAt, vo.screenshot);
     glfwDestroyWindow(window);
   }
   glfwTerminate();

@@ -232,7 +232,9 @@ struct CrowdFrameGpu {
   vec4 lightColor;
   vec4 ambientColor;
   vec4 skyColor;
-  uvec4 options;        // x the level drawn as impostors (VANTAGE_NONE: none)
+  uvec4 options;        // x the level drawn as impostors (VANTAGE_NONE: none), y stencil override
+                        // (0: none; r | weighting mode << 8), z draw-list entries per bucket,
+                        // w 1: colour by LOD
   mat4 lightViewProj;   // world -> the sun's shadow map (uv = ndc.xy / 2 + 1/2, depth = ndc.z)
   vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units)
 };

@@ -1,0 +1,5 @@
+// The viewer's LOD colouring (CrowdFrameGpu.options.w): full mesh green, simplified mesh
+// yellow, impostor red.
+vec3 lodColor(uint lod) {
+  return lod == 0u ? vec3(0.1, 0.8, 0.1) : lod == 1u ? vec3(0.9, 0.8, 0.1) : vec3(0.9, 0.1, 0.1);
+}
