@@ -11,17 +11,18 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Buckets { DrawCommandGpu buckets[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Draws { DrawCommandGpu draws[]; };
 layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawArraysCommandGpu impostorDraws[]; };
+layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawCommandGpu impostorDraws[]; };
 
 void main() {
   uint n = 0u, m = 0u;
   for (uint b = 0u; b < frame.counts.y; ++b) {
     if (buckets[b].instanceCount == 0u) continue;
     if (b % VANTAGE_MAX_LODS == frame.options.x) {
-      // One non-instanced draw of 6 vertices per character: lavapipe pays per instance, so the
-      // far crowd is a single instance. firstVertex / 6 is the bucket's first draw-list entry.
+      // One non-instanced draw of a quad (4 vertices, 6 indices) per character: lavapipe pays
+      // per instance, so the far crowd is a single instance, and indexed corners are shaded once.
+      // vertexOffset / 4 is the bucket's first draw-list entry.
       const uint count = buckets[b].instanceCount;
-      impostorDraws[m++] = DrawArraysCommandGpu(6u * count, 1u, 6u * buckets[b].firstInstance, 0u);
+      impostorDraws[m++] = DrawCommandGpu(6u * count, 1u, 0u, int(4u * buckets[b].firstInstance), 0u);
     } else {
       draws[n++] = buckets[b];
     }

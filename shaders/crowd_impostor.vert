@@ -19,8 +19,8 @@ layout(location = 1) out vec3 outTint;
 #include "vantage/lod_colors.glsl"
 
 void main() {
-  // Six vertices per character (two triangles), all characters of the bucket in one instance.
-  const uvec2 entry = drawList[uint(gl_VertexIndex) / 6u];
+  // Four corners per character (two indexed triangles), the bucket's characters in one instance.
+  const uvec2 entry = drawList[uint(gl_VertexIndex) / 4u];
   const InstanceGpu inst = instances[entry.x];
   const uint archetype = inst.info.x;
   const ImpostorArchetypeGpu imp = impostors[archetype];
@@ -35,9 +35,8 @@ void main() {
   const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
                             float(VANTAGE_IMPOSTOR_YAW_BINS)));
 
-  const vec2 corners[6] = vec2[6](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5),
-                                  vec2(-0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
-  const vec2 c = corners[uint(gl_VertexIndex) % 6u];
+  const vec2 corners[4] = vec2[4](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
+  const vec2 c = corners[uint(gl_VertexIndex) % 4u];
   const vec3 center = (inst.placement * vec4(tile.frame.xyz, 1.0)).xyz;
   const vec3 toCamera = frame.cameraPosition.xyz - center;
   vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);

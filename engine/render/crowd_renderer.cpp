@@ -228,6 +228,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &atlasSampler_));
+    std::vector<std::uint32_t> quads;
+    quads.reserve(6 * std::size_t(std::max(instanceCount_, 1u)));
+    for (std::uint32_t q = 0; q < std::max(instanceCount_, 1u); ++q)
+      for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) quads.push_back(4 * q + k);
+    quadIndices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, quads, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage, MemoryDomain::kDevice);
@@ -591,9 +596,10 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.layout, 0, 1, &impostorSet,
                             0, nullptr);
-    vkCmdDrawIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
-                           offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
-                           bucketCount_, sizeof(gpu::DrawArraysCommandGpu));
+    vkCmdBindIndexBuffer(cb, quadIndices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexedIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
+                                  offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
+                                  bucketCount_, sizeof(gpu::DrawCommandGpu));
   }
 }
 
@@ -657,7 +663,8 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_})
+                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
+                          &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})
@@ -749,7 +756,7 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
   if (!r.draws.empty()) copy(draws_, r.draws.size() * sizeof(gpu::DrawCommandGpu), r.draws.data());
   r.impostorDraws.resize(std::min(r.counters.drawCount.y, bucketCount_));
   if (!r.impostorDraws.empty())
-    copy(impostorDraws_, r.impostorDraws.size() * sizeof(gpu::DrawArraysCommandGpu), r.impostorDraws.data());
+    copy(impostorDraws_, r.impostorDraws.size() * sizeof(gpu::DrawCommandGpu), r.impostorDraws.data());
   return r;
 }
 

@@ -115,7 +115,7 @@ class CrowdRenderer {
     std::vector<gpu::StencilGpu> stencils;       // per visible slot
     std::vector<glm::mat4> palettes;             // per visible slot * paletteStride()
     std::vector<gpu::DrawCommandGpu> draws;      // the compacted mesh records (counters.drawCount.x)
-    std::vector<gpu::DrawArraysCommandGpu> impostorDraws;  // impostor records (drawCount.y)
+    std::vector<gpu::DrawCommandGpu> impostorDraws;  // impostor records (drawCount.y)
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
   };
@@ -166,6 +166,7 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
       skinned_, bucketInfo_, impostorDraws_, impostorInfo_, impostorRows_;
+  gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   std::vector<gpu::Buffer> frames_;  // per frame in flight

@@ -205,7 +205,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
                  "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
   if (!full) return r;
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
-  for (const auto& d : rb.impostorDraws) r.triangles += d.vertexCount / 3;
+  for (const auto& d : rb.impostorDraws) r.triangles += d.indexCount / 3;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
   if (!o.png.empty() && count == o.counts.back()) {  // one more frame, read back
     copyPixels = true;

@@ -201,15 +201,6 @@ struct DrawCommandGpu {
 };
 VANTAGE_CHECK_LAYOUT(DrawCommandGpu, 20);
 
-// VkDrawIndirectCommand (non-indexed), for impostors: all of a bucket's quads in one instance.
-struct DrawArraysCommandGpu {
-  uint vertexCount;
-  uint instanceCount;
-  uint firstVertex;
-  uint firstInstance;
-};
-VANTAGE_CHECK_LAYOUT(DrawArraysCommandGpu, 16);
-
 // Counters reset every frame.
 struct CrowdCountersGpu {
   uvec4 visible;         // x visible characters (= palette slots used), y skinned vertices used
