@@ -365,12 +365,12 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   impostor_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 
   if (!shadows()) return;
-  // Into the shadow map: depth only.
+  // Into the shadow map: depth only, the meshes without a fragment shader (an empty one makes
+  // llvmpipe recompile its shaders every frame: measured, a third of the CPU time).
   gpu::GraphicsPipelineDesc depth;
   depth.depthFormat = kDepthFormat;
   depth.cache = ctx_.pipelineCache();
   depth.vertex = shaders::crowd_vert;
-  depth.fragment = shaders::crowd_depth_frag;
   depth.layout = draw_.layout;
   shadowDraw_ = gpu::createGraphicsPipeline(dev, depth);
   depth.vertex = shaders::crowd_skinned_vert;

@@ -165,8 +165,10 @@ void stencilTable(const ViewSpace& vs, const BlendStencil& stencil) {
   ImGui::EndTable();
 }
 
-// Frame-time statistics over the last frames.
+// Frame-time statistics over the last frames, and the animation step: the wall clock, or a
+// fixed 1/30 s in scripted runs (--frames), so that they are repeatable.
 struct FrameClock {
+  bool fixedStep = false;
   std::deque<float> ms;
   double last = glfwGetTime();
   float tick() {
@@ -175,7 +177,7 @@ struct FrameClock {
     last = now;
     ms.push_back(1e3f * dt);
     if (ms.size() > 60) ms.pop_front();
-    return std::min(dt, 0.1f);  // a stall does not jump the animation
+    return fixedStep ? 1.0f / 30.0f : std::min(dt, 0.1f);  // a stall does not jump the animation
   }
   float averageMs() const {
     float sum = 0.0f;
@@ -228,6 +230,7 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
   float yaw = 0.0f, pitch = 0.0f;
   std::optional<std::uint32_t> picked;
   FrameClock clock;
+  clock.fixedStep = options.maxFrames != 0;
   std::uint32_t frame = 0;
   glm::vec2 pressAt{-1.0f};
   glm::vec2 lastCursor{0.0f};
@@ -378,6 +381,7 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
   std::vector<glm::vec3> path;
   glm::vec2 lastCursor{0.0f};
   FrameClock clock;
+  clock.fixedStep = options.maxFrames != 0;
   auto camera = [&] {
     GlobalCamera c;
     c.position = target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
