@@ -8,13 +8,11 @@ layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
 
 #include "vantage/shadow.glsl"
 
-layout(location = 0) in vec3 inWorldPos;
+layout(location = 0) in vec3 inShadowCoord;
 layout(location = 1) in vec3 inAmbient;
 layout(location = 2) in vec3 inSun;
-layout(location = 3) in vec3 inNormal;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const float lit = sunLight(shadowMap, inWorldPos, inNormal, frame.lightViewProj, frame.shadow);
-  outColor = vec4(inAmbient + inSun * lit, 1.0);
+  outColor = vec4(inAmbient + inSun * sunLightAt(shadowMap, inShadowCoord, frame.shadow), 1.0);
 }

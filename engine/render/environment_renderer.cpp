@@ -107,7 +107,7 @@ void EnvironmentRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
     vkCmdDrawIndexed(cb, indexCount_, 1, 0, 0, 0);
   }
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
-  vkCmdDraw(cb, 3, 1, 0, 0);
+  vkCmdDraw(cb, 6 * VANTAGE_SKY_COLUMNS * VANTAGE_SKY_ROWS, 1, 0, 0);
 }
 
 }  // namespace vantage::render

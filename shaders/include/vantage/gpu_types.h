@@ -247,6 +247,10 @@ struct EnvironmentFrameGpu {
 };
 VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 320);
 
+// The sky's grid of quads (sky.vert): the gradient is evaluated at its corners.
+#define VANTAGE_SKY_COLUMNS 8u
+#define VANTAGE_SKY_ROWS 24u
+
 // One world-space vertex of the static scenery (vertex pulling).
 struct EnvironmentVertexGpu {
   vec4 position;  // xyz

@@ -1,12 +1,22 @@
 // The sun's shadow map, sampled with a depth comparison (2x2 percentage-closer filtering from the
-// sampler's linear filter). `frame` is a CrowdFrameGpu or EnvironmentFrameGpu (same fields).
-// Normal offset plus a small depth bias keep lit surfaces from shadowing themselves.
+// sampler's linear filter). `shadow` is CrowdFrameGpu/EnvironmentFrameGpu.shadow: x strength,
+// y depth bias, z normal offset. Normal offset plus a small depth bias keep lit surfaces from
+// shadowing themselves.
+
+// Where a surface point falls in the shadow map: (u, v, depth - bias). The sun's projection is
+// orthographic, so this is affine in the position: a vertex shader may compute it and let the
+// rasterizer interpolate it exactly.
+vec3 shadowCoord(vec3 worldPos, vec3 normal, mat4 lightViewProj, vec4 shadow) {
+  const vec3 ndc = (lightViewProj * vec4(worldPos + normal * shadow.z, 1.0)).xyz;
+  return vec3(ndc.xy * 0.5 + 0.5, ndc.z - shadow.y);
+}
+
+// How much sunlight reaches the point at shadow-map coordinate `coord` (1: all).
+float sunLightAt(sampler2DShadow shadowMap, vec3 coord, vec4 shadow) {
+  if (shadow.x == 0.0 || coord.z >= 1.0) return 1.0;
+  return mix(1.0, texture(shadowMap, coord), shadow.x);
+}
+
 float sunLight(sampler2DShadow shadowMap, vec3 worldPos, vec3 normal, mat4 lightViewProj, vec4 shadow) {
-  if (shadow.x == 0.0) return 1.0;
-  const vec4 clip = lightViewProj * vec4(worldPos + normal * shadow.z, 1.0);
-  const vec3 ndc = clip.xyz / clip.w;
-  const vec2 uv = ndc.xy * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z >= 1.0) return 1.0;
-  const float lit = texture(shadowMap, vec3(uv, ndc.z - shadow.y));
-  return mix(1.0, lit, shadow.x);
+  return sunLightAt(shadowMap, shadowCoord(worldPos, normal, lightViewProj, shadow), shadow);
 }
