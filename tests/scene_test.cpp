@@ -112,12 +112,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"StadiumNoRayHits", "\"rows\": 40", "\"rows\": 40, \"file\": \"humanoid_blue.glb\"",
                  "no seat ray hits the stadium"},
         BadScene{"StadiumRowsOutOfRange", "\"rows\": 40", "\"rows\": 0", "stadium.rows"},
+        BadScene{"UnknownArchetypeInMix", "\"seed\": 1,", "\"seed\": 1, \"mix\": {\"blue\": 1, \"green\": 2},",
+                 "crowd.mix.green: unknown archetype (the scene's archetypes: blue, red, yellow)"},
+        BadScene{"ZeroMixWeight", "\"seed\": 1,", "\"seed\": 1, \"mix\": {\"blue\": 0},", "crowd.mix.blue: weight must be >= 1"},
         BadScene{"SunPointingUp", "-0.75", "0.75", "lights.sun.direction: must point down"},
         BadScene{"ShadowsNotBoolean", "\"shadows\": true", "\"shadows\": \"yes\"", "lights.sun.shadows: expected true or false"},
         BadScene{"ShadowMapTooSmall", "\"shadowMapSize\": 1024", "\"shadowMapSize\": 100", "lights.sun.shadowMapSize: must be in [256, 8192]"},
         BadScene{"NegativeIntensity", "\"intensity\": 1.7", "\"intensity\": -1", "lights.sun.intensity"},
         BadScene{"UnknownLightKey", "\"skyZenith\"", "\"skyTop\"", "lights.skyTop: unknown key"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+TEST(SceneFile, MixTakesArchetypesInProportion) {
+  auto scene = loadScene(kWave + "/rigid_scene.json");  // mix: blue 2, red 1, yellow 1
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  std::uint32_t count[3] = {};
+  for (const Instance& in : scene->crowd.instances) ++count[in.archetype];
+  const float n = float(scene->crowd.instances.size());
+  EXPECT_NEAR(count[0] / n, 0.5f, 0.01f);
+  EXPECT_NEAR(count[1] / n, 0.25f, 0.01f);
+  EXPECT_NEAR(count[2] / n, 0.25f, 0.01f);
+  // Interleaved: no long runs of one archetype along the seats.
+  for (std::size_t i = 0; i + 4 < scene->crowd.instances.size(); i += 4) {
+    bool allBlue = true;
+    for (std::size_t k = 0; k < 4; ++k) allBlue &= scene->crowd.instances[i + k].archetype == 0;
+    EXPECT_FALSE(allBlue) << i;
+  }
+}
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {
   const std::string path = kWave + "/bad_onekey.json.tmp";

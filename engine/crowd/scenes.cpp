@@ -20,7 +20,8 @@ void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& o) {
     for (std::uint32_t s = 0; s < seats && crowd.instances.size() < o.characters; ++s) {
       const float a = 6.2831853f * (float(s) + 0.5f * float(row % 2)) / float(seats);
       Instance in;
-      in.archetype = std::uint32_t(crowd.instances.size()) % archetypes;
+      const std::uint32_t i = std::uint32_t(crowd.instances.size());
+      in.archetype = o.archetypeCycle.empty() ? i % archetypes : o.archetypeCycle[i % o.archetypeCycle.size()];
       in.position = {rx * std::sin(a), row * o.rowRise, rz * std::cos(a)};
       in.yaw = std::atan2(-in.position.x, -in.position.z);  // +Z (the face) toward the centre
       in.scale = 0.9f + 0.2f * unit(rng);

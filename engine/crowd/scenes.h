@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "crowd/crowd.h"
 
@@ -17,10 +18,13 @@ struct StadiumGridOptions {
   std::uint32_t seed = 1;  // tint and scale variety
   MappingKind mapping = MappingKind::kWave;
   float waveWidth = 1.2f;  // radians
+  // Instance i gets archetypeCycle[i % size] (a mix in proportions); empty: round-robin.
+  std::vector<std::uint32_t> archetypeCycle;
 };
 
 // Fills crowd.instances (archetypes must be set): rows of seats facing the centre, archetypes
-// assigned round-robin, tint and scale varied, the wave centre at the origin.
+// assigned round-robin (or by archetypeCycle), tint and scale varied, the wave centre at the
+// origin.
 void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& options);
 
 // A global camera for runtime t: circles the bowl and looks at the rows across the pitch.

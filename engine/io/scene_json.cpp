@@ -78,12 +78,49 @@ Status parseStadium(const Json& doc, const std::string& folder, const std::strin
   return Ok{};
 }
 
-Status parseCrowd(const Json& doc, StadiumGridOptions& o) {
+// "crowd.mix": {"name": weight, ...}, positive integer weights: instances take the named
+// archetypes in those proportions, interleaved.
+Status parseMix(const Json& mix, const std::map<std::string, std::uint32_t>& names, StadiumGridOptions& o) {
+  VANTAGE_RETURN_IF_ERROR(json::requireObject(mix, "crowd.mix"));
+  if (mix.empty()) return Error{"crowd.mix: needs at least one archetype"};
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> weights;  // archetype, weight
+  std::uint32_t total = 0;
+  for (auto it = mix.begin(); it != mix.end(); ++it) {
+    const std::string p = member("crowd.mix", it.key());
+    const auto found = names.find(it.key());
+    if (found == names.end()) {
+      std::string known;
+      for (const auto& [name, index] : names) known += (known.empty() ? "" : ", ") + name;
+      return Error{p + ": unknown archetype (the scene's archetypes: " + known + ")"};
+    }
+    VANTAGE_TRY(w, json::toUint(it.value(), p, 1000));
+    if (*w == 0) return Error{p + ": weight must be >= 1"};
+    weights.push_back({found->second, *w});
+    total += *w;
+  }
+  // Largest remainder interleaving: each step takes the archetype furthest behind its share.
+  std::vector<std::uint32_t> taken(weights.size(), 0);
+  o.archetypeCycle.clear();
+  for (std::uint32_t step = 1; step <= total; ++step) {
+    std::size_t best = 0;
+    float behind = -1e30f;
+    for (std::size_t k = 0; k < weights.size(); ++k) {
+      const float b = float(step) * float(weights[k].second) / float(total) - float(taken[k]);
+      if (b > behind) behind = b, best = k;
+    }
+    ++taken[best];
+    o.archetypeCycle.push_back(weights[best].first);
+  }
+  return Ok{};
+}
+
+Status parseCrowd(const Json& doc, const std::map<std::string, std::uint32_t>& names, StadiumGridOptions& o) {
   if (!doc.contains("crowd")) return Error{"crowd: required"};
   const Json& c = doc["crowd"];
   VANTAGE_RETURN_IF_ERROR(json::requireObject(c, "crowd"));
   VANTAGE_RETURN_IF_ERROR(json::checkKeys(c, "crowd", {"layout", "characters", "innerRadius", "rowDepth",
-                                                       "rowRise", "seatWidth", "seed", "mapping"}));
+                                                       "rowRise", "seatWidth", "seed", "mapping", "mix"}));
+  if (c.contains("mix")) VANTAGE_RETURN_IF_ERROR(parseMix(c["mix"], names, o));
   if (c.contains("layout") && c["layout"] != "stadiumGrid" && c["layout"] != "stadium")
     return Error{"crowd.layout: must be \"stadium\" (seats on the stands) or \"stadiumGrid\""};
   if (c.contains("characters")) {
@@ -321,7 +358,7 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
   auto archetypes = parseArchetypes(*doc, folder, root, names);
   if (!archetypes) return fail(archetypes.error());
   scene.crowd.archetypes = std::move(archetypes).value();
-  if (auto st = parseCrowd(*doc, scene.layout); !st) return fail(st.error());
+  if (auto st = parseCrowd(*doc, names, scene.layout); !st) return fail(st.error());
   const bool stadiumLayout = (*doc)["crowd"].value("layout", Json("stadiumGrid")) == "stadium";
   if (stadiumLayout && !doc->contains("stadium"))
     return fail(Error{"stadium: required by crowd.layout \"stadium\""});
