@@ -1,5 +1,6 @@
 #include "render/environment_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -8,6 +9,12 @@
 #include "vantage_shaders.h"
 
 namespace vantage::render {
+namespace {
+
+// Rows of the sky's clear: fine enough that neighbouring bands differ by about one 8-bit step.
+constexpr std::uint32_t kSkyBands = 64;
+
+}  // namespace
 
 using gpu::Buffer;
 using gpu::MemoryDomain;
@@ -56,11 +63,6 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   desc.depthFormat = depthFormat;
   desc.cache = ctx.pipelineCache();
   scenery_.pipeline = gpu::createGraphicsPipeline(dev, desc);
-  desc.vertex = shaders::sky_vert;
-  desc.fragment = shaders::sky_frag;
-  desc.depthWrite = false;
-  desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;  // the far plane, where nothing was drawn
-  sky_ = gpu::createGraphicsPipeline(dev, desc);
 
   const auto slots = std::uint32_t(shadowMaps.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
@@ -85,29 +87,52 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
         .write(dev);
     sets_.push_back(set);
   }
+  sky_.resize(slots);
 }
 
 EnvironmentRenderer::~EnvironmentRenderer() {
   // The owner retires every frame that used these resources before destroying the renderer.
-  vkDestroyPipeline(ctx_.device(), sky_, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   scenery_.destroy();
 }
 
-void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame) {
+void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame,
+                                 VkExtent2D extent) {
   std::memcpy(frames_[slot].mapped(), &frame, sizeof frame);
+  // Each band's colour is the sky's at the elevation of the ray through its middle row.
+  std::vector<SkyBand>& bands = sky_[slot];
+  bands.clear();
+  const glm::vec3 eye(frame.cameraPosition);
+  for (std::uint32_t i = 0; i < kSkyBands; ++i) {
+    const std::uint32_t y0 = extent.height * i / kSkyBands, y1 = extent.height * (i + 1) / kSkyBands;
+    if (y1 <= y0) continue;
+    const float ndcY = (float(y0 + y1) / float(extent.height)) - 1.0f;  // the band's middle
+    const glm::vec4 far = frame.inverseViewProj * glm::vec4(0.0f, ndcY, 1.0f, 1.0f);
+    const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - eye);
+    const float up = std::clamp(d.y, 0.0f, 1.0f);
+    const glm::vec3 c = glm::mix(glm::vec3(frame.skyHorizon), glm::vec3(frame.skyZenith), up * (2.0f - up));
+    SkyBand b;
+    b.rect = {{{0, std::int32_t(y0)}, {extent.width, y1 - y0}}, 0, 1};
+    b.color = {{c.r, c.g, c.b, 1.0f}};
+    bands.push_back(b);
+  }
 }
 
-void EnvironmentRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
+void EnvironmentRenderer::recordSky(VkCommandBuffer cb, std::uint32_t slot) {
+  for (const SkyBand& b : sky_[slot]) {
+    VkClearAttachment a{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+    a.clearValue.color = b.color;
+    vkCmdClearAttachments(cb, 1, &a, 1, &b.rect);
+  }
+}
+
+void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) {
+  if (indexCount_ == 0) return;
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.layout, 0, 1, &sets_[slot], 0,
                           nullptr);
-  if (indexCount_ > 0) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
-    vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cb, indexCount_, 1, 0, 0, 0);
-  }
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, sky_);
-  vkCmdDraw(cb, 6 * VANTAGE_SKY_COLUMNS * VANTAGE_SKY_ROWS, 1, 0, 0);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
+  vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  vkCmdDrawIndexed(cb, indexCount_, 1, 0, 0, 0);
 }
 
 }  // namespace vantage::render

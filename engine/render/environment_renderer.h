@@ -1,6 +1,9 @@
 // Static scenery and the sky: the stands and pitch of a crowd scene, baked once into world-space
-// vertices (the rest pose) and lit by the sun with the crowd's shadows, then a sky gradient drawn
-// behind everything. Per frame in flight: the frame constants.
+// vertices (the rest pose) and lit by the sun with the crowd's shadows, and a horizon-to-zenith
+// sky. The sky is cleared, not drawn: horizontal bands of vkCmdClearAttachments, each its
+// elevation's colour (on lavapipe a shaded full-screen sky costs milliseconds, a clear almost
+// nothing; the camera never rolls, so rows share an elevation). Per frame in flight: the frame
+// constants.
 #pragma once
 
 #include <cstdint>
@@ -33,10 +36,13 @@ class EnvironmentRenderer {
   glm::vec3 boundsMax() const { return boundsMax_; }
   std::uint32_t triangleCount() const { return indexCount_ / 3; }
 
-  void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame);
-  // Inside dynamic rendering: the scenery, then the sky where nothing was drawn (after the
-  // crowd, so the depth test rejects what the crowd already covers).
-  void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
+  // `extent`: the viewport the frame is drawn at.
+  void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, VkExtent2D extent);
+  // Inside dynamic rendering, first: the sky over the whole colour attachment.
+  void recordSky(VkCommandBuffer cb, std::uint32_t slot);
+  // Inside dynamic rendering: the scenery (after the crowd, so the depth test rejects what the
+  // crowd already covers).
+  void recordScenery(VkCommandBuffer cb, std::uint32_t slot);
 
  private:
   gpu::Context& ctx_;
@@ -45,7 +51,11 @@ class EnvironmentRenderer {
   gpu::Buffer vertices_, indices_;
   std::vector<gpu::Buffer> frames_;
   gpu::PipelineSet scenery_;
-  VkPipeline sky_ = VK_NULL_HANDLE;  // scenery_'s layout
+  struct SkyBand {
+    VkClearRect rect;
+    VkClearColorValue color;
+  };
+  std::vector<std::vector<SkyBand>> sky_;  // per slot
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   std::vector<VkDescriptorSet> sets_;
 };

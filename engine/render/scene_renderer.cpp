@@ -33,8 +33,10 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   VK_CHECK(vkCreateSampler(ctx.device(), &sci, nullptr, &shadowSampler_));
 
   CrowdRenderOptions co = options_.crowd;
-  co.shadowMaps = views;
-  co.shadowSampler = shadowSampler_;
+  if (l.shadows) {  // without, the crowd's shaders sample nothing (the scenery's find it lit)
+    co.shadowMaps = views;
+    co.shadowSampler = shadowSampler_;
+  }
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
                                                        shadowSampler_);
@@ -108,7 +110,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.skyHorizon = glm::vec4(l.skyHorizon, 0.0f);
   f.skyZenith = glm::vec4(l.skyZenith, 0.0f);
   f.shadow = glm::vec4(settings.shadow.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
-  environment_->update(slot, f);
+  environment_->update(slot, f, viewport);
 }
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {
@@ -132,7 +134,7 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
   ri.layerCount = 1;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cb, &ri);
-  if (drawShadows_[slot]) {
+  if (drawShadows_[slot] && crowd_->shadows()) {
     const VkViewport viewport{0.0f, 0.0f, float(map.extent().width), float(map.extent().height), 0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, map.extent()};
     vkCmdSetViewport(cb, 0, 1, &viewport);
@@ -149,8 +151,9 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
+  environment_->recordSky(cb, slot);
   crowd_->recordDraw(cb, slot);
-  environment_->recordDraw(cb, slot);
+  environment_->recordScenery(cb, slot);
 }
 
 }  // namespace vantage::render

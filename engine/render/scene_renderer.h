@@ -6,7 +6,8 @@
 //   update(slot, camera, extent)      constants (CPU)
 //   recordBeforeRendering(cb, slot)   crowd compute passes, then the shadow pass
 //   <begin dynamic rendering: colour + depth, formats given at construction>
-//   recordDraw(cb, slot)              crowd, scenery, sky (front to back: depth rejects the rest)
+//   recordDraw(cb, slot)              sky (cleared), crowd, scenery (front to back: depth
+//                                     rejects the scenery the crowd covers)
 //   <end rendering>
 #pragma once
 

@@ -308,6 +308,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
       return Ok{};
     };
     scene.camera = [](float t) { return stadiumCamera(StadiumGridOptions{}, t); };
+    scene.lighting.shadows = false;  // no stands for shadows to fall on
   }
   const std::vector<Archetype>& archetypes = scene.archetypes;
 

@@ -234,22 +234,18 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 416);
 // Static scenery (the stands, the pitch) and the sky: per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {
   mat4 viewProj;
-  mat4 inverseViewProj;  // the sky's view rays
+  mat4 inverseViewProj;  // the sky's view rays (CPU side)
   mat4 lightViewProj;    // as CrowdFrameGpu
   vec4 cameraPosition;
   vec4 lightDirection;   // xyz unit direction the light travels
   vec4 lightColor;       // rgb, w intensity
   vec4 ambientColor;
   vec4 skyColor;         // hemisphere ambient from above
-  vec4 skyHorizon;       // the sky gradient's colours (linear)
+  vec4 skyHorizon;       // the sky gradient's colours (linear; CPU side)
   vec4 skyZenith;
   vec4 shadow;           // as CrowdFrameGpu
 };
 VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 320);
-
-// The sky's grid of quads (sky.vert): the gradient is evaluated at its corners.
-#define VANTAGE_SKY_COLUMNS 8u
-#define VANTAGE_SKY_ROWS 24u
 
 // One world-space vertex of the static scenery (vertex pulling).
 struct EnvironmentVertexGpu {
