@@ -127,16 +127,15 @@ TEST(SceneFile, MixTakesArchetypesInProportion) {
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   std::uint32_t count[3] = {};
   for (const Instance& in : scene->crowd.instances) ++count[in.archetype];
-  const float n = float(scene->crowd.instances.size());
-  EXPECT_NEAR(count[0] / n, 0.5f, 0.01f);
-  EXPECT_NEAR(count[1] / n, 0.25f, 0.01f);
-  EXPECT_NEAR(count[2] / n, 0.25f, 0.01f);
-  // Interleaved: no long runs of one archetype along the seats.
-  for (std::size_t i = 0; i + 4 < scene->crowd.instances.size(); i += 4) {
-    bool allBlue = true;
-    for (std::size_t k = 0; k < 4; ++k) allBlue &= scene->crowd.instances[i + k].archetype == 0;
-    EXPECT_FALSE(allBlue) << i;
-  }
+  const float n = float(scene->crowd.instances.size());  // 4,000: a few per cent of noise
+  EXPECT_NEAR(count[0] / n, 0.5f, 0.04f);
+  EXPECT_NEAR(count[1] / n, 0.25f, 0.04f);
+  EXPECT_NEAR(count[2] / n, 0.25f, 0.04f);
+  // Drawn at random, not cycled: the sequence along the seats is not periodic with period 4.
+  std::uint32_t samePeriod = 0;
+  for (std::size_t i = 4; i < scene->crowd.instances.size(); ++i)
+    samePeriod += scene->crowd.instances[i].archetype == scene->crowd.instances[i - 4].archetype;
+  EXPECT_LT(samePeriod / n, 0.6f);
 }
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace vantage {
 
@@ -10,7 +11,10 @@ void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& o) {
   crowd.waveCenter = glm::vec3(0.0f);
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  const std::uint32_t archetypes = std::max<std::uint32_t>(1, std::uint32_t(crowd.archetypes.size()));
+  std::vector<std::uint32_t> weights = o.archetypeWeights;
+  weights.resize(std::max<std::size_t>(crowd.archetypes.size(), 1), o.archetypeWeights.empty() ? 1u : 0u);
+  std::discrete_distribution<std::uint32_t> pick(weights.begin(), weights.end());
+  std::mt19937 pickRng(o.seed * 7919u + 1u);  // its own stream: tints do not depend on the mix
   for (std::uint32_t row = 0; crowd.instances.size() < o.characters; ++row) {
     const float rx = o.innerRadiusX + row * o.rowDepth, rz = o.innerRadiusZ + row * o.rowDepth;
     // Ramanujan's approximation of the ellipse's perimeter sets the seats per row.
@@ -20,8 +24,7 @@ void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& o) {
     for (std::uint32_t s = 0; s < seats && crowd.instances.size() < o.characters; ++s) {
       const float a = 6.2831853f * (float(s) + 0.5f * float(row % 2)) / float(seats);
       Instance in;
-      const std::uint32_t i = std::uint32_t(crowd.instances.size());
-      in.archetype = o.archetypeCycle.empty() ? i % archetypes : o.archetypeCycle[i % o.archetypeCycle.size()];
+      in.archetype = pick(pickRng);
       in.position = {rx * std::sin(a), row * o.rowRise, rz * std::cos(a)};
       in.yaw = std::atan2(-in.position.x, -in.position.z);  // +Z (the face) toward the centre
       in.scale = 0.9f + 0.2f * unit(rng);

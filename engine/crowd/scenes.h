@@ -18,13 +18,13 @@ struct StadiumGridOptions {
   std::uint32_t seed = 1;  // tint and scale variety
   MappingKind mapping = MappingKind::kWave;
   float waveWidth = 1.2f;  // radians
-  // Instance i gets archetypeCycle[i % size] (a mix in proportions); empty: round-robin.
-  std::vector<std::uint32_t> archetypeCycle;
+  // Relative weight of each archetype (a mix in proportions); empty: all equal. Seats draw
+  // their archetype at random (seeded) with these weights: no stripes of one colour.
+  std::vector<std::uint32_t> archetypeWeights;
 };
 
 // Fills crowd.instances (archetypes must be set): rows of seats facing the centre, archetypes
-// assigned round-robin (or by archetypeCycle), tint and scale varied, the wave centre at the
-// origin.
+// drawn by archetypeWeights, tint and scale varied, the wave centre at the origin.
 void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& options);
 
 // A global camera for runtime t: circles the bowl and looks at the rows across the pitch.

@@ -78,13 +78,12 @@ Status parseStadium(const Json& doc, const std::string& folder, const std::strin
   return Ok{};
 }
 
-// "crowd.mix": {"name": weight, ...}, positive integer weights: instances take the named
-// archetypes in those proportions, interleaved.
+// "crowd.mix": {"name": weight, ...}, positive integer weights: the proportions in which seats
+// take the named archetypes (others: none).
 Status parseMix(const Json& mix, const std::map<std::string, std::uint32_t>& names, StadiumGridOptions& o) {
   VANTAGE_RETURN_IF_ERROR(json::requireObject(mix, "crowd.mix"));
   if (mix.empty()) return Error{"crowd.mix: needs at least one archetype"};
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> weights;  // archetype, weight
-  std::uint32_t total = 0;
+  o.archetypeWeights.assign(names.size(), 0);
   for (auto it = mix.begin(); it != mix.end(); ++it) {
     const std::string p = member("crowd.mix", it.key());
     const auto found = names.find(it.key());
@@ -95,21 +94,7 @@ Status parseMix(const Json& mix, const std::map<std::string, std::uint32_t>& nam
     }
     VANTAGE_TRY(w, json::toUint(it.value(), p, 1000));
     if (*w == 0) return Error{p + ": weight must be >= 1"};
-    weights.push_back({found->second, *w});
-    total += *w;
-  }
-  // Largest remainder interleaving: each step takes the archetype furthest behind its share.
-  std::vector<std::uint32_t> taken(weights.size(), 0);
-  o.archetypeCycle.clear();
-  for (std::uint32_t step = 1; step <= total; ++step) {
-    std::size_t best = 0;
-    float behind = -1e30f;
-    for (std::size_t k = 0; k < weights.size(); ++k) {
-      const float b = float(step) * float(weights[k].second) / float(total) - float(taken[k]);
-      if (b > behind) behind = b, best = k;
-    }
-    ++taken[best];
-    o.archetypeCycle.push_back(weights[best].first);
+    o.archetypeWeights[found->second] = *w;
   }
   return Ok{};
 }

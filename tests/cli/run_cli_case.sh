@@ -117,6 +117,10 @@ PY
       printf '"crowd": {}, "camera": {"keys": []}}'; } >"$work/scene.json"
     expect 1 'archetypes\[0\]\.viewSpace' "$work/scene.json" -- render "$work/scene.json" --out "$work/x.mp4" ;;
   bench_bad_count) expect 2 '' "" -- bench x.json --characters 0 ;;
+  bench_more_than_seats)
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    expect 1 'crowd\.characters: 100000 characters but the stadium has [0-9]+ seats' "$scene" -- \
+      bench "$scene" --characters 100000 --frames 2 --no-naive ;;
   view_xvfb)
     # A real window on a virtual X server: 40 frames with a resize at frame 10, validation on.
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$fig" --size 320x240 --frames 40 \

@@ -3,6 +3,7 @@
 // per character), the raster ceiling (the same triangles through a pass-through vertex shader)
 // and the bandwidth ceiling (a plain compute copy).
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -150,7 +151,8 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   r.characters = count;
   Crowd crowd;
   crowd.archetypes = scene.archetypes;
-  if (auto st = scene.layout(crowd, count); !st) VANTAGE_WARN("%s", st.error().message.c_str());
+  [[maybe_unused]] const Status laidOut = scene.layout(crowd, count);  // checked up front
+  assert(laidOut.ok());
   const VkExtent2D extent{o.size.width, o.size.height};
   gpu::FrameRing ring(gpu);
   render::SceneRenderOptions so;
@@ -323,10 +325,12 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   VANTAGE_INFO("device: %s (%s), LP_NUM_THREADS=%s", gpu.info().name.c_str(),
                gpu.info().driverVersion.c_str(), lp ? lp : "unset");
 
-  for (std::uint32_t count : options->counts) {  // refuse what this device cannot hold, up front
+  for (std::uint32_t count : options->counts) {  // refuse what cannot be laid out or held, up front
     Crowd probe;
     probe.archetypes = archetypes;
-    probe.instances.resize(count);
+    if (auto st = scene.layout(probe, count); !st)
+      return std::fprintf(stderr, "error: %s: %s\n", args->positional[0].c_str(), st.error().message.c_str()),
+             kExitBadInput;
     if (auto st = render::CrowdRenderer::checkLimits(gpu, probe); !st)
       return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   }
