@@ -4,10 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include <embree3/rtcore.h>
-
+#include "crowd/embree_mesh.h"
 #include "crowd/reference.h"
-#include "viewspace/evaluator.h"
 
 namespace vantage {
 namespace {
@@ -26,44 +24,14 @@ float enterSphere(const glm::vec3& o, const glm::vec3& d, const BoundingSphere& 
 // Distance to the posed character's nearest triangle along the ray, or INFINITY.
 float hitPosed(RTCDevice device, const Crowd& crowd, const Instance& in, const GlobalCamera& camera,
                const glm::vec3& o, const glm::vec3& d) {
-  const Archetype& a = crowd.archetypes[in.archetype];
-  const Character& c = *a.character;
-  Evaluation e;
-  prepareEvaluation(c, e);
-  evaluate(c, *a.viewSpace, mapCamera(crowd, in, camera), a.stencil, e);
-  std::vector<SkinnedVertex> verts(c.vertices.size());
-  skinVertices(c, e.pose, e.palette, verts);
-  const glm::mat4 placement = placementMatrix(in);
-  std::vector<std::uint32_t> tris;
-  for (const Primitive& p : c.primitives)
-    if (p.lod == 0) tris.insert(tris.end(), c.indices.begin() + p.firstIndex, c.indices.begin() + p.firstIndex + p.indexCount);
-  if (tris.empty()) return INFINITY;
+  const PosedMesh mesh = posedCharacter(crowd, in, camera);
+  if (mesh.indices.empty()) return INFINITY;
   RTCScene scene = rtcNewScene(device);
-  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), verts.size()));
-  for (std::size_t i = 0; i < verts.size(); ++i) {
-    const glm::vec3 w = glm::vec3(placement * glm::vec4(verts[i].position, 1.0f));
-    v[3 * i] = w.x, v[3 * i + 1] = w.y, v[3 * i + 2] = w.z;
-  }
-  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(std::uint32_t), tris.size() / 3));
-  std::copy(tris.begin(), tris.end(), idx);
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
+  attachTriangles(device, scene, mesh.positions, mesh.indices);
   rtcCommitScene(scene);
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = o.x, rh.ray.org_y = o.y, rh.ray.org_z = o.z;
-  rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
-  rh.ray.tfar = INFINITY;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &context, &rh);
+  const RayHit hit = castRay(scene, o, d);
   rtcReleaseScene(scene);
-  return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? INFINITY : rh.ray.tfar;
+  return hit.distance;
 }
 
 }  // namespace

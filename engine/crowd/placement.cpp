@@ -1,8 +1,7 @@
 #include "crowd/placement.h"
 
-#include <embree3/rtcore.h>
-
 #include "anim/pose.h"
+#include "crowd/embree_mesh.h"
 
 namespace vantage {
 
@@ -18,35 +17,20 @@ Result<std::vector<Seat>> placeOnStadium(const Character& stadium,
   RTCDevice device = rtcNewDevice(nullptr);
   if (!device) return Error{"Embree: cannot create a device"};
   RTCScene scene = rtcNewScene(device);
-  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), verts.size()));
+  std::vector<glm::vec3> positions;
   float top = -INFINITY;
-  for (std::size_t i = 0; i < verts.size(); ++i) {
-    v[3 * i] = verts[i].position.x, v[3 * i + 1] = verts[i].position.y, v[3 * i + 2] = verts[i].position.z;
-    top = std::max(top, verts[i].position.y);
+  for (const SkinnedVertex& v : verts) {
+    positions.push_back(v.position);
+    top = std::max(top, v.position.y);
   }
-  auto* idx = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(std::uint32_t), tris.size() / 3));
-  std::copy(tris.begin(), tris.end(), idx);
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
+  attachTriangles(device, scene, positions, tris);
   rtcCommitScene(scene);
 
   std::vector<Seat> seats;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
   for (const SeatCandidate& c : candidates) {
-    RTCRayHit rh{};
-    rh.ray.org_x = c.x, rh.ray.org_y = top + 10.0f, rh.ray.org_z = c.z;
-    rh.ray.dir_y = -1.0f;
-    rh.ray.tfar = INFINITY;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-    seats.push_back({glm::vec3(c.x, top + 10.0f - rh.ray.tfar, c.z), c.yaw});
+    const RayHit hit = castRay(scene, glm::vec3(c.x, top + 10.0f, c.z), glm::vec3(0.0f, -1.0f, 0.0f));
+    if (hit.geometry == RTC_INVALID_GEOMETRY_ID) continue;
+    seats.push_back({glm::vec3(c.x, top + 10.0f - hit.distance, c.z), c.yaw});
   }
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);

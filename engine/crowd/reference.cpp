@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "viewspace/evaluator.h"
+
 namespace vantage {
 
 Frustum frustumFromViewProj(const glm::mat4& m) {
@@ -86,6 +88,23 @@ ViewCamera mapCamera(const Crowd& crowd, const Instance& in, const GlobalCamera&
   c.distance = d;
   c.time = camera.time + in.phase;
   return c;
+}
+
+PosedMesh posedCharacter(const Crowd& crowd, const Instance& in, const GlobalCamera& camera) {
+  const Archetype& a = crowd.archetypes[in.archetype];
+  const Character& c = *a.character;
+  Evaluation e;
+  prepareEvaluation(c, e);
+  evaluate(c, *a.viewSpace, mapCamera(crowd, in, camera), a.stencil, e);
+  std::vector<SkinnedVertex> skinned(c.vertices.size());
+  skinVertices(c, e.pose, e.palette, skinned);
+  PosedMesh m;
+  const glm::mat4 placement = placementMatrix(in);
+  m.positions.reserve(skinned.size());
+  for (const SkinnedVertex& v : skinned) m.positions.push_back(glm::vec3(placement * glm::vec4(v.position, 1.0f)));
+  for (const Primitive& p : c.primitives)
+    if (p.lod == 0) m.indices.insert(m.indices.end(), c.indices.begin() + p.firstIndex, c.indices.begin() + p.firstIndex + p.indexCount);
+  return m;
 }
 
 }  // namespace vantage

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -46,5 +47,14 @@ float waveAzimuth(const Crowd& crowd, const glm::vec3& point);
 
 // f_r: the instance's local camera for this global camera.
 ViewCamera mapCamera(const Crowd& crowd, const Instance& instance, const GlobalCamera& camera);
+
+// One character's LOD-0 mesh in world space, posed by the CPU reference for `camera` (mapping,
+// stencil, blend, skinning): what ray casts against a character test (picking, the culling
+// oracle).
+struct PosedMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> indices;  // triangles
+};
+PosedMesh posedCharacter(const Crowd& crowd, const Instance& instance, const GlobalCamera& camera);
 
 }  // namespace vantage

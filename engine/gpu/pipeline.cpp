@@ -27,6 +27,16 @@ VkDescriptorSetLayout createSetLayout(VkDevice device, std::span<const Binding> 
   return layout;
 }
 
+VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = pool;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &layout;
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(device, &ai, &set));
+  return set;
+}
+
 VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set,
                                       std::uint32_t pushBytes, VkShaderStageFlags pushStages) {
   const VkPushConstantRange range{pushStages, 0, pushBytes};

@@ -26,6 +26,8 @@ VkDescriptorSetLayout createSetLayout(VkDevice device, std::span<const Binding> 
 inline VkDescriptorSetLayout createSetLayout(VkDevice device, std::initializer_list<Binding> bindings) {
   return createSetLayout(device, std::span<const Binding>(bindings.begin(), bindings.size()));
 }
+// One descriptor set of `layout` from `pool`.
+VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set,
                                       std::uint32_t pushBytes, VkShaderStageFlags pushStages);
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,

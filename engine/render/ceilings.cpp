@@ -33,12 +33,7 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
   pci.pPoolSizes = &size;
   VkDescriptorPool pool;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool;
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &p.setLayout;
-  VkDescriptorSet set;
-  VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+  const VkDescriptorSet set = gpu::allocateSet(dev, pool, p.setLayout);
   gpu::DescriptorWriter{set}.ssbo(src).ssbo(dst).write(dev);
   ctx.submitAndWait([&](VkCommandBuffer cb) {
     vkCmdFillBuffer(cb, src.handle(), 0, VK_WHOLE_SIZE, 0x5A5A5A5Au);

@@ -175,15 +175,8 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
 
-    const VkDescriptorSetLayout layouts[] = {skin_.setLayout, draw_.setLayout};
-    VkDescriptorSet sets[2];
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_;
-    ai.descriptorSetCount = 2;
-    ai.pSetLayouts = layouts;
-    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, sets));
-    s.skinSet = sets[0];
-    s.drawSet = sets[1];
+    s.skinSet = gpu::allocateSet(dev, pool_, skin_.setLayout);
+    s.drawSet = gpu::allocateSet(dev, pool_, draw_.setLayout);
 
     const VkDescriptorBufferInfo skinBuffers[] = {
         {vertices_.handle(), 0, VK_WHOLE_SIZE},   {s.palette.handle(), 0, VK_WHOLE_SIZE},

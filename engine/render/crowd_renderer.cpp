@@ -395,15 +395,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
-  auto allocate = [&](VkDescriptorSetLayout layout) {
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_;
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &layout;
-    VkDescriptorSet set;
-    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
-    return set;
-  };
+  auto allocate = [&](VkDescriptorSetLayout layout) { return gpu::allocateSet(dev, pool_, layout); };
   // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
   // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold it too
   // though their pipelines never read it: lavapipe dereferences every image in a bound set.
@@ -681,12 +673,7 @@ std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
                                   kStorage, MemoryDomain::kUpload);
       naiveDrawLists_.emplace_back(ctx_, VkDeviceSize{capacity} * sizeof(glm::uvec2), kStorage,
                                    MemoryDomain::kUpload);
-      VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-      ai.descriptorPool = pool_;
-      ai.descriptorSetCount = 1;
-      ai.pSetLayouts = &draw_.setLayout;
-      VkDescriptorSet set;
-      VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &ai, &set));
+      const VkDescriptorSet set = gpu::allocateSet(ctx_.device(), pool_, draw_.setLayout);
       gpu::DescriptorWriter w{set};
       w.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i]).ssbo(naivePalettes_[i]);
       if (shadows())  // the same fragment shader as the GPU path

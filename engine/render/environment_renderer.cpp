@@ -76,12 +76,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   for (std::uint32_t i = 0; i < slots; ++i) {
     frames_.emplace_back(ctx, sizeof(gpu::EnvironmentFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
-    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    ai.descriptorPool = pool_;
-    ai.descriptorSetCount = 1;
-    ai.pSetLayouts = &scenery_.setLayout;
-    VkDescriptorSet set;
-    VK_CHECK(vkAllocateDescriptorSets(dev, &ai, &set));
+    const VkDescriptorSet set = gpu::allocateSet(dev, pool_, scenery_.setLayout);
     gpu::DescriptorWriter{set}.ubo(frames_.back()).ssbo(vertices_)
         .sampledAt(2, shadowSampler, shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
         .write(dev);

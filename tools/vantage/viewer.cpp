@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -195,33 +196,45 @@ glm::vec2 cursorPixels(GLFWwindow* window, VkExtent2D extent) {
   return {float(x) * float(extent.width) / float(std::max(w, 1)), float(y) * float(extent.height) / float(std::max(h, 1))};
 }
 
-struct Window {
-  std::unique_ptr<gpu::Swapchain> swapchain;
-  std::unique_ptr<ui::ImGuiLayer> ui;
+// What a viewer decides each frame, in its UI callback (after ImGui's NewFrame).
+struct ViewFrame {
+  GlobalCamera camera;
+  render::SceneFrameSettings settings;
 };
+// The UI callback: the extent, the animation step, the counts of the frame this slot drew last,
+// the average frame time.
+using ViewUi = std::function<ViewFrame(VkExtent2D, float dt, const render::CrowdRenderer::FrameCounts&, float averageMs)>;
 
-Result<Window> openWindow(gpu::Context& gpu, GLFWwindow* window) {
+// The viewers' common loop: a swapchain, Dear ImGui over it, the scene renderer; `ui` builds
+// the widgets and picks the camera, then the frame is drawn and the UI recorded on top.
+int runViewer(gpu::Context& gpu, GLFWwindow* window, const Crowd& crowd, const Character* scenery,
+              const render::SceneRenderOptions& renderOptions, const ViewerOptions& options, const ViewUi& ui) {
+  if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st) return inputError(st.error());
   auto swapchain = gpu::Swapchain::create(gpu, window);
-  if (!swapchain) return swapchain.error();
-  Window w;
-  w.swapchain = std::move(swapchain).value();
-  w.ui = std::make_unique<ui::ImGuiLayer>(gpu, window, w.swapchain->format(), w.swapchain->imageCount());
-  return w;
+  if (!swapchain) return inputError(swapchain.error());
+  gpu::Swapchain& sc = **swapchain;
+  ui::ImGuiLayer layer(gpu, window, sc.format(), sc.imageCount());
+  gpu::FrameRing frames(gpu);
+  render::SceneRenderer renderer(gpu, crowd, scenery, sc.format(), render::kDepthFormat, frames.size(), renderOptions);
+  FrameClock clock;
+  clock.fixedStep = options.maxFrames != 0;
+  return windowLoop(gpu, window, sc, frames, options.maxFrames, options.resizeAt,
+                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float, const std::function<void()>& begin) {
+    const float dt = clock.tick();
+    layer.newFrame();
+    const ViewFrame f = ui(extent, dt, renderer.crowd().frameCounts(slot.index), clock.averageMs());
+    renderer.update(slot.index, f.camera, extent, f.settings);
+    renderer.recordBeforeRendering(slot.cmd, slot.index);
+    begin();
+    renderer.recordDraw(slot.cmd, slot.index);
+  }, options.screenshot, [&](VkCommandBuffer cb, VkImageView view, VkExtent2D extent, std::uint32_t generation) {
+    layer.record(cb, view, extent, generation);
+  });
 }
 
 }  // namespace
 
 int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const ViewerOptions& options) {
-  if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st) return inputError(st.error());
-  auto opened = openWindow(gpu, window);
-  if (!opened) return inputError(opened.error());
-  gpu::Swapchain& sc = *opened->swapchain;
-  ui::ImGuiLayer& layer = *opened->ui;
-  gpu::FrameRing frames(gpu);
-  render::SceneRenderOptions ro;
-  ro.lighting = scene.lighting;
-  render::SceneRenderer renderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr, sc.format(),
-                                 render::kDepthFormat, frames.size(), ro);
 
   ViewControls controls;
   bool playing = true, fly = false;
@@ -229,8 +242,6 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
   glm::vec3 flyPosition{0.0f};
   float yaw = 0.0f, pitch = 0.0f;
   std::optional<std::uint32_t> picked;
-  FrameClock clock;
-  clock.fixedStep = options.maxFrames != 0;
   std::uint32_t frame = 0;
   glm::vec2 pressAt{-1.0f};
   glm::vec2 lastCursor{0.0f};
@@ -252,11 +263,10 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
     else VANTAGE_INFO("picked nothing at (%.0f, %.0f)", pixel.x, pixel.y);
   };
 
-  return windowLoop(gpu, window, sc, frames, options.maxFrames, options.resizeAt,
-                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float, const std::function<void()>& begin) {
-    const float dt = clock.tick();
-    const render::CrowdRenderer::FrameCounts counts = renderer.crowd().frameCounts(slot.index);
-    layer.newFrame();
+  render::SceneRenderOptions ro;
+  ro.lighting = scene.lighting;
+  return runViewer(gpu, window, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr, ro, options,
+                   [&](VkExtent2D extent, float dt, const render::CrowdRenderer::FrameCounts& counts, float averageMs) {
     const ImGuiIO& io = ImGui::GetIO();
 
     // Input the UI does not take: fly with WASD/QE and the right mouse; click to pick.
@@ -286,8 +296,8 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::Begin("Vantage", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("%s", gpu.info().name.c_str());
-    ImGui::Text("%.1f ms/frame (%.0f fps), %u x %u", clock.averageMs(), 1e3f / std::max(clock.averageMs(), 1e-3f),
-                extent.width, extent.height);
+    ImGui::Text("%.1f ms/frame (%.0f fps), %u x %u", averageMs, 1e3f / std::max(averageMs, 1e-3f), extent.width,
+                extent.height);
     std::uint32_t perLod[VANTAGE_MAX_LODS] = {};
     for (std::size_t b = 0; b < counts.perBucket.size(); ++b) perLod[b % VANTAGE_MAX_LODS] += counts.perBucket[b];
     ImGui::Text("%zu characters, %u visible: %u full, %u simplified, %u impostors", scene.crowd.instances.size(),
@@ -333,13 +343,8 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
       time += speed * dt;
       if (time > scene.cameraPath.endTime()) time = scene.cameraPath.startTime();
     }
-    renderer.update(slot.index, cam, extent, controls.settings());
-    renderer.recordBeforeRendering(slot.cmd, slot.index);
-    begin();
-    renderer.recordDraw(slot.cmd, slot.index);
     ++frame;
-  }, options.screenshot, [&](VkCommandBuffer cb, VkImageView view, VkExtent2D extent, std::uint32_t generation) {
-    layer.record(cb, view, extent, generation);
+    return ViewFrame{cam, controls.settings()};
   });
 }
 
@@ -353,15 +358,6 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
   crowd.instances.push_back(Instance{});
   const Archetype& a = crowd.archetypes[0];
   const ViewSpace& vs = *a.viewSpace;
-  if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st) return inputError(st.error());
-  auto opened = openWindow(gpu, window);
-  if (!opened) return inputError(opened.error());
-  gpu::Swapchain& sc = *opened->swapchain;
-  ui::ImGuiLayer& layer = *opened->ui;
-  gpu::FrameRing frames(gpu);
-  render::SceneRenderOptions ro;
-  ro.lighting.shadows = false;  // nothing to fall on
-  render::SceneRenderer renderer(gpu, crowd, nullptr, sc.format(), render::kDepthFormat, frames.size(), ro);
 
   // The orbit starts in the first key view's direction, outside the envelope so that it and the
   // key viewpoints are in view (the stencil depends on the direction; distances beyond the last
@@ -380,8 +376,6 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
   bool showPath = true;
   std::vector<glm::vec3> path;
   glm::vec2 lastCursor{0.0f};
-  FrameClock clock;
-  clock.fixedStep = options.maxFrames != 0;
   auto camera = [&] {
     GlobalCamera c;
     c.position = target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
@@ -392,10 +386,10 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
     return c;
   };
 
-  return windowLoop(gpu, window, sc, frames, options.maxFrames, options.resizeAt,
-                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float, const std::function<void()>& begin) {
-    clock.tick();
-    layer.newFrame();
+  render::SceneRenderOptions ro;
+  ro.lighting.shadows = false;  // nothing to fall on
+  return runViewer(gpu, window, crowd, nullptr, ro, options,
+                   [&](VkExtent2D extent, float, const render::CrowdRenderer::FrameCounts&, float averageMs) {
     const ImGuiIO& io = ImGui::GetIO();
     // Dragging orbits the camera and traces its path; the wheel moves it in and out.
     const glm::vec2 cursor = cursorPixels(window, extent);
@@ -421,7 +415,7 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::Begin("View space", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("%zu key views, %zu key poses, %u samples", vs.keyViews().size(), vs.poses().size(), vs.sampleCount());
-    ImGui::Text("%.1f ms/frame", clock.averageMs());
+    ImGui::Text("%.1f ms/frame", averageMs);
     ImGui::TextUnformatted("drag: orbit (the pose follows), wheel: distance");
     ImGui::SliderFloat("distance", &distance, 0.2f, 100.0f, "%.2f");
     if (maxTime > minTime) ImGui::SliderFloat("sampling time", &sampleTime, minTime, maxTime, "%.2f s");
@@ -443,12 +437,7 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
         if (project(path[i - 1], &p0) && project(path[i], &p1)) dl->AddLine(p0, p1, IM_COL32(255, 120, 60, 220), 2.0f);
       }
 
-    renderer.update(slot.index, cam, extent, controls.settings());
-    renderer.recordBeforeRendering(slot.cmd, slot.index);
-    begin();
-    renderer.recordDraw(slot.cmd, slot.index);
-  }, options.screenshot, [&](VkCommandBuffer cb, VkImageView view, VkExtent2D extent, std::uint32_t generation) {
-    layer.record(cb, view, extent, generation);
+    return ViewFrame{cam, controls.settings()};
   });
 }
 
