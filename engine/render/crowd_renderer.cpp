@@ -397,8 +397,10 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
   auto allocate = [&](VkDescriptorSetLayout layout) { return gpu::allocateSet(dev, pool_, layout); };
   // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
-  // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold it too
-  // though their pipelines never read it: lavapipe dereferences every image in a bound set.
+  // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold an image
+  // there too though their pipelines never read it (lavapipe dereferences every image in a bound
+  // set): another slot's map, because binding the map being drawn makes llvmpipe recompile its
+  // shaders every frame (measured: a fifth to a quarter of the CPU time).
   auto graphicsSets = [&](const Buffer& frame, VkImageView shadowMap, VkDescriptorSet* draw,
                           VkDescriptorSet* drawSkinned, VkDescriptorSet* impostor) {
     *draw = allocate(draw_.setLayout);
@@ -446,8 +448,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     if (shadows()) {
       shadowFrames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                  MemoryDomain::kUpload);
-      graphicsSets(shadowFrames_.back(), options_.shadowMaps[i], &s.shadowDraw, &s.shadowSkinned,
-                   &s.shadowImpostor);
+      graphicsSets(shadowFrames_.back(), options_.shadowMaps[(i + 1) % framesInFlight], &s.shadowDraw,
+                   &s.shadowSkinned, &s.shadowImpostor);
     }
     sets_.push_back(s);
   }
