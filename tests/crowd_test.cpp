@@ -272,6 +272,38 @@ TEST_F(GpuCrowd, CulledCharactersKeepTheirLocalCamera) {
   EXPECT_NE(second.states[0].directionDistance, first.states[0].directionDistance);  // followed
 }
 
+// The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen
+// by the GPU's LOD pass; off, the characters keep their own colours.
+TEST_F(GpuCrowd, LodColoursShowEachCharactersLevel) {
+  Crowd crowd = sampleArchetypes();
+  crowd.instances.resize(2);
+  crowd.instances[1].position = {0.0f, 0.0f, -60.0f};  // far: an impostor
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  GlobalCamera cam;
+  cam.position = {0.6f, 1.2f, 2.0f};  // near the first: its full mesh
+  cam.lookAt = {0.0f, 1.0f, -20.0f};
+  render::CrowdFrameSettings settings;
+  settings.lodColors = true;
+  std::vector<std::uint8_t> on, off;
+  const auto rb = frame(renderer, cam, settings, &on);
+  ASSERT_EQ(rb.counters.visible.x, 2u);
+  ASSERT_EQ(rb.states[0].info.x, 0u);
+  ASSERT_EQ(rb.states[1].info.x, 2u);
+  frame(renderer, cam, {}, &off);
+  auto count = [](const std::vector<std::uint8_t>& px, int dominant) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < px.size(); i += 4) {
+      const int r = px[i], g = px[i + 1], b = px[i + 2];
+      if (b == 255 && r == 0 && g == 0) continue;  // the clear
+      n += dominant == 1 ? (g > 2 * r && g > 2 * b) : (r > 2 * g && r > 2 * b);
+    }
+    return n;
+  };
+  EXPECT_GT(count(on, 1), 100u);  // the near character, green
+  EXPECT_GT(count(on, 0), 0u);    // the far one, red
+  EXPECT_LT(count(off, 1), count(on, 1) / 10);
+}
+
 TEST_F(GpuCrowd, BoundEnclosesEveryKeyPoseAndRandomBlends) {
   const Crowd crowd = sampleArchetypes();
   std::mt19937 rng(3);
