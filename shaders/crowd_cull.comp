@@ -61,12 +61,15 @@ void main() {
   states[index].directionDistance = vec4(cam.direction, cam.distance);
   states[index].info = uvec4(lod, slot, 1u, 0u);
 
-  StencilGpu s;
-  computeStencil(arch, cam, s);
-  s.header.y = index;
   const bool impostor = lod == frame.options.x;
-  if (impostor) s.header.z = dominantPose(arch, s);  // all the impostor vertex shader reads
-  stencils[slot] = s;
+  if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
+    stencils[slot].header = uvec4(0u, index, nearestKeyPose(arch, cam), 0u);
+  } else {
+    StencilGpu s;
+    computeStencil(arch, cam, s);
+    s.header.y = index;
+    stencils[slot] = s;
+  }
 
   const uint bucket = inst.info.x * VANTAGE_MAX_LODS + lod;
   // Compute skinning: room for this character's vertices (none left: it is not drawn).

@@ -25,7 +25,7 @@ void main() {
   const uint archetype = inst.info.x;
   const ImpostorArchetypeGpu imp = impostors[archetype];
 
-  // The dominant key pose, chosen once per character by culling (stencil.glsl dominantPose).
+  // The key pose, chosen once per character by culling (stencil.glsl nearestKeyPose).
   const uint row = imp.rows.x + stencils[entry.y].header.z;
   const ImpostorRowGpu tile = rows[row];
   // The yaw bin: where the camera is, seen from the character (character faces +Z).

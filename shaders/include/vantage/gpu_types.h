@@ -186,7 +186,8 @@ VANTAGE_CHECK_LAYOUT(InstanceStateGpu, 48);
 
 // One visible character's stencil: entries are (view, station, weight bits, beta bits).
 struct StencilGpu {
-  uvec4 header;  // x entry count, y instance index, z dominant key pose (impostors only)
+  uvec4 header;  // x entry count (0 for impostors: header only), y instance index,
+                 // z the key pose an impostor shows (stencil.glsl nearestKeyPose)
   uvec4 entries[VANTAGE_MAX_STENCIL];
 };
 VANTAGE_CHECK_LAYOUT(StencilGpu, 144);

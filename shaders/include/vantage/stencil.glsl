@@ -124,20 +124,19 @@ void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
   }
 }
 
-// The stencil's dominant key pose: the heaviest entry's heavier bracketing station (what an
-// impostor shows). Written to s.header.z.
-uint dominantPose(CrowdArchetypeGpu arch, StencilGpu s) {
+// The one key pose an impostor shows: the nearest key view's (the metric; lowest index on ties)
+// heavier bracketing station. No weights: a far character needs no blend.
+uint nearestKeyPose(CrowdArchetypeGpu arch, LocalCamera cam) {
   uint best = 0u;
-  float bestWeight = -1.0;
-  for (uint i = 0u; i < s.header.x; ++i) {
-    const float w = uintBitsToFloat(s.entries[i].z), beta = uintBitsToFloat(s.entries[i].w);
-    const KeyViewGpu k = keyViews[arch.offsets.x + s.entries[i].x];
-    const uint station = k.stations.x + s.entries[i].y + (beta > 0.5 && s.entries[i].y + 1u < k.stations.y ? 1u : 0u);
-    const float weight = w * max(beta, 1.0 - beta);
-    if (weight > bestWeight) {
-      bestWeight = weight;
-      best = floatBitsToUint(stations[station].distancePose.y);
-    }
+  float bestDelta = 3.4e38;
+  for (uint i = 0u; i < arch.counts.x; ++i) {
+    const float delta = keyMetric(arch, arch.offsets.x + i, cam);
+    if (delta < bestDelta) bestDelta = delta, best = i;
   }
-  return best;
+  uint station;
+  float beta;
+  bracketStation(arch.offsets.x + best, cam, station, beta);
+  const KeyViewGpu k = keyViews[arch.offsets.x + best];
+  if (beta > 0.5 && station + 1u < k.stations.y) ++station;
+  return floatBitsToUint(stations[k.stations.x + station].distancePose.y);
 }
