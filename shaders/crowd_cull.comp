@@ -13,7 +13,7 @@ layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetype
 layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
-layout(std430, set = 0, binding = 5) readonly buffer PathKeys { PathKeyGpu pathKeys[]; };
+layout(std430, set = 0, binding = 5) readonly buffer WaveSamples { WaveSampleGpu waveSamples[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
 layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu stencils[]; };
@@ -31,18 +31,20 @@ layout(push_constant) uniform Push { CrowdCullPush push; };
 void main() {
   const uint index = gl_GlobalInvocationID.x;
   if (index >= frame.counts.x) return;
-  const InstanceGpu inst = instances[index];
-  CrowdArchetypeGpu arch = archetypes[inst.info.x];
+  // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
+  // is a gather, and the instance's inverse matrix serves only the rigid mapping.
+  const uvec4 info = instances[index].info;
+  CrowdArchetypeGpu arch = archetypes[info.x];
   if (frame.options.y != 0u) {  // the viewer's r and weighting mode, for every archetype
     arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
     const uint mode = frame.options.y >> 8;
     if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
   }
-  const mat4 placement = inst.placement;
+  const mat4 placement = instances[index].placement;
 
   // Cull: the bound sphere against the six planes (conservative).
   const vec3 center = (placement * vec4(arch.bound.xyz, 1.0)).xyz;
-  const float radius = arch.bound.w * inst.shape.x;
+  const float radius = arch.bound.w * instances[index].shape.x;
   bool visible = true;
   if (frame.counts.w != 0u)
     for (int p = 0; p < 6; ++p)
@@ -55,7 +57,7 @@ void main() {
 
   const uint lod = chooseLod(projectedRadius(center, radius), state.info.z != 0u ? state.info.x : 0u,
                              arch.stencil.z);
-  LocalCamera cam = mapCamera(inst, arch);
+  LocalCamera cam = mapCamera(index, info.y, arch);
   const uint slot = atomicAdd(counters.visible.x, 1u);
   states[index].lookAtTime = vec4(cam.lookAt, cam.time);
   states[index].directionDistance = vec4(cam.direction, cam.distance);
@@ -71,7 +73,7 @@ void main() {
     stencils[slot] = s;
   }
 
-  const uint bucket = inst.info.x * VANTAGE_MAX_LODS + lod;
+  const uint bucket = info.x * VANTAGE_MAX_LODS + lod;
   // Compute skinning: room for this character's vertices (none left: it is not drawn).
   uint first = VANTAGE_NONE;
   const uint count = bucketInfo[bucket].mesh.y;

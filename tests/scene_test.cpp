@@ -138,6 +138,30 @@ TEST(SceneFile, MixTakesArchetypesInProportion) {
   EXPECT_LT(samePeriod / n, 0.6f);
 }
 
+// The wave mapping reads its local path from a table (the same on the GPU): exact at the samples,
+// within a small fraction of the path between them.
+TEST(WavePath, TableFollowsThePath) {
+  Scene scene = loadScene(kWave + "/scene.json", {"", 10}).value();
+  for (const Archetype& a : scene.crowd.archetypes) {
+    ASSERT_EQ(a.waveSamples.size(), kWaveSamples);
+    const CameraPath& path = a.wavePath;
+    float worstDirection = 0.0f, worstLookAt = 0.0f, worstDistance = 0.0f;
+    for (int i = 0; i <= 1000; ++i) {
+      const float s = float(i) / 1000.0f;
+      const ViewCamera table = waveCamera(a.waveSamples, s);
+      const ViewCamera exact = path.evaluate(path.startTime() + s * (path.endTime() - path.startTime()));
+      worstDirection = std::max(worstDirection, glm::length(table.direction - exact.direction));
+      worstLookAt = std::max(worstLookAt, glm::length(table.lookAt - exact.lookAt));
+      worstDistance = std::max(worstDistance, std::abs(table.distance - exact.distance));
+    }
+    EXPECT_LT(worstDirection, 2e-3f);
+    EXPECT_LT(worstLookAt, 1e-3f);
+    EXPECT_LT(worstDistance, 1e-3f);
+    const ViewCamera atSample = waveCamera(a.waveSamples, 17.0f / float(kWaveSamples - 1));
+    EXPECT_NEAR(glm::length(atSample.direction - a.waveSamples[17].direction), 0.0f, 1e-5f);
+  }
+}
+
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {
   const std::string path = kWave + "/bad_onekey.json.tmp";
   std::ofstream(path) << R"({"format": "vantage-scene", "version": 1,

@@ -108,10 +108,34 @@ Result<Archetype> makeArchetype(std::shared_ptr<const Character> character,
   Archetype a;
   a.bound = computeConservativeBound(*character, *viewSpace);
   a.wavePath = CameraPath::throughKeyViews(*viewSpace, 1.0f);
+  a.waveSamples = tabulateWavePath(a.wavePath);
   a.character = std::move(character);
   a.viewSpace = std::move(viewSpace);
   a.stencil = stencil;
   return a;
+}
+
+std::vector<ViewCamera> tabulateWavePath(const CameraPath& path) {
+  std::vector<ViewCamera> out(kWaveSamples);
+  for (std::uint32_t i = 0; i < kWaveSamples; ++i) {
+    const float s = float(i) / float(kWaveSamples - 1);
+    out[i] = path.evaluate(path.startTime() + s * (path.endTime() - path.startTime()));
+  }
+  return out;
+}
+
+ViewCamera waveCamera(const std::vector<ViewCamera>& samples, float s) {
+  const float x = std::clamp(s, 0.0f, 1.0f) * float(kWaveSamples - 1);
+  const std::uint32_t i = std::min(std::uint32_t(x), kWaveSamples - 2);
+  const float f = x - float(i);
+  const ViewCamera& a = samples[i];
+  const ViewCamera& b = samples[i + 1];
+  ViewCamera c;
+  c.lookAt = a.lookAt + f * (b.lookAt - a.lookAt);
+  c.direction = glm::normalize(a.direction + f * (b.direction - a.direction));
+  c.distance = a.distance + f * (b.distance - a.distance);
+  c.time = a.time + f * (b.time - a.time);
+  return c;
 }
 
 }  // namespace vantage

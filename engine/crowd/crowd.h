@@ -30,8 +30,10 @@ struct Archetype {
   std::shared_ptr<const ViewSpace> viewSpace;  // built for character's skeleton
   StencilOptions stencil;
   // Local path of the wave mapping: runtime t in [start, end] walks the key views in sampling
-  // order (seated -> rising -> crest -> sitting). Built from the view space by default.
+  // order (seated -> rising -> crest -> sitting). Built from the view space by default; the
+  // mapping reads it through waveSamples (tabulateWavePath: call again after changing it).
   CameraPath wavePath;
+  std::vector<ViewCamera> waveSamples;
   // Encloses every pose the view space can produce (character space): computeConservativeBound.
   BoundingSphere bound;
 };
@@ -79,6 +81,13 @@ struct Crowd {
 };
 
 // g_r: character space -> world.
+// wavePath at kWaveSamples uniform steps of the wave parameter s in [0, 1].
+inline constexpr std::uint32_t kWaveSamples = 256;  // = VANTAGE_WAVE_SAMPLES
+std::vector<ViewCamera> tabulateWavePath(const CameraPath& path);
+// The wave mapping's local camera at parameter s in [0, 1]: the two nearest samples mixed
+// linearly (the direction renormalised), exactly as crowd_map.glsl does.
+ViewCamera waveCamera(const std::vector<ViewCamera>& samples, float s);
+
 glm::mat4 placementMatrix(const Instance& instance);
 
 // A sphere around every vertex of every pose the view space can produce: the root joint stays

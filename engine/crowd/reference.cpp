@@ -72,9 +72,7 @@ ViewCamera mapCamera(const Crowd& crowd, const Instance& in, const GlobalCamera&
     const float phi =
         wrapPi(waveAzimuth(crowd, in.position) - waveAzimuth(crowd, camera.lookAt) + in.phase);
     // Ahead of the look-at (phi > 0) the crest has yet to come: the path's first half.
-    const float s = std::clamp(0.5f - phi / in.waveWidth, 0.0f, 1.0f);
-    const CameraPath& path = a.wavePath;
-    return path.evaluate(path.startTime() + s * (path.endTime() - path.startTime()));
+    return waveCamera(a.waveSamples, std::clamp(0.5f - phi / in.waveWidth, 0.0f, 1.0f));
   }
   // Rigid: the global camera in the character's frame, looking at the view space's centre.
   const glm::mat4 toLocal = glm::inverse(placementMatrix(in));

@@ -13,6 +13,8 @@
 
 namespace vantage::render {
 
+static_assert(kWaveSamples == VANTAGE_WAVE_SAMPLES, "one wave table size on both sides");
+
 using gpu::Buffer;
 using gpu::MemoryDomain;
 
@@ -38,7 +40,7 @@ struct StaticData {
   std::vector<gpu::KeyViewGpu> keyViews;
   std::vector<gpu::StationGpu> stations;
   std::vector<glm::uvec4> hull;
-  std::vector<gpu::PathKeyGpu> pathKeys;
+  std::vector<gpu::WaveSampleGpu> waveSamples;
   std::vector<gpu::JointTransformGpu> poses;
   std::vector<std::uint32_t> parents;
   std::vector<gpu::PaletteEntryGpu> entries;
@@ -65,23 +67,17 @@ void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) 
     for (const Transform& t : p.locals)
       d.poses.push_back({glm::vec4(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w),
                          glm::vec4(t.translation, 0.0f), glm::vec4(t.scale, 0.0f)});
-  const std::uint32_t firstPathKey = std::uint32_t(d.pathKeys.size());
-  const auto& keys = a.wavePath.keys();
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const CameraKey& k = keys[i];
-    const CameraPath::Turn turn = i < a.wavePath.turns().size() ? a.wavePath.turns()[i]
-                                                                 : CameraPath::Turn{glm::vec3(0, 1, 0), 0.0f};
-    d.pathKeys.push_back({glm::vec4(k.camera.lookAt, k.time),
-                          glm::vec4(k.camera.direction, k.camera.distance),
-                          glm::vec4(k.camera.time, 0.0f, 0.0f, 0.0f), glm::vec4(turn.axis, turn.angle)});
-  }
+  const std::uint32_t firstWaveSample = std::uint32_t(d.waveSamples.size());
+  assert(a.waveSamples.size() == kWaveSamples);
+  for (const ViewCamera& c : a.waveSamples)
+    d.waveSamples.push_back({glm::vec4(c.lookAt, c.time), glm::vec4(c.direction, c.distance)});
   g.counts.x = std::uint32_t(vs.keyViews().size());
   g.counts.w = std::uint32_t(vs.hull().size());
-  g.offsets2.z = firstPathKey;
-  g.offsets2.w = std::uint32_t(a.wavePath.keys().size());
+  g.offsets2.z = firstWaveSample;
+  g.offsets2.w = kWaveSamples;
   g.stencil.x = a.stencil.r;
   g.stencil.y = static_cast<std::uint32_t>(a.stencil.mode);
-  g.params = glm::vec4(vs.timeScale(), a.wavePath.startTime(), a.wavePath.endTime(), 0.0f);
+  g.params = glm::vec4(vs.timeScale(), 0.0f, 0.0f, 0.0f);
   g.defaultLookAt = glm::vec4(vs.defaultLookAt(), 0.0f);
   g.fallbackDirection = glm::vec4(vs.keyViews()[0].direction, 0.0f);
 }
@@ -252,7 +248,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
   stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);
   hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
-  pathKeys_ = gpu::uploadBuffer<gpu::PathKeyGpu>(ctx_, d.pathKeys, kStorage);
+  waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kStorage);
   poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
   parents_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.parents, kStorage);
   entries_ = gpu::uploadBuffer<gpu::PaletteEntryGpu>(ctx_, d.entries, kStorage);
@@ -434,7 +430,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     s.skin = allocate(skin_.setLayout);
     const Buffer& frame = frames_.back();
     gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
-        .ssbo(pathKeys_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
+        .ssbo(waveSamples_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
@@ -654,7 +650,7 @@ CrowdRenderer::FrameCounts CrowdRenderer::frameCounts(std::uint32_t slot) {
 
 std::uint64_t CrowdRenderer::memoryBytes() const {
   std::uint64_t total = 0;
-  for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &pathKeys_, &poses_,
+  for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &waveSamples_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,

@@ -161,7 +161,7 @@ class CrowdRenderer {
   std::uint32_t instanceCount_ = 0, bucketCount_ = 0, paletteStride_ = 1;
   std::vector<gpu::DrawCommandGpu> bucketTemplate_;
   // Static.
-  gpu::Buffer archetypes_, keyViews_, stations_, hull_, pathKeys_, poses_, parents_, entries_,
+  gpu::Buffer archetypes_, keyViews_, stations_, hull_, waveSamples_, poses_, parents_, entries_,
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,

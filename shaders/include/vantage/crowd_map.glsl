@@ -1,5 +1,5 @@
 // Placement, LOD choice and path mapping for crowd passes (crowd/reference.cpp on the CPU).
-// Needs: frame (CrowdFrameGpu), pathKeys[].
+// Needs: frame (CrowdFrameGpu), instances[], waveSamples[].
 
 struct LocalCamera {
   vec3 lookAt;
@@ -30,53 +30,16 @@ uint chooseLod(float px, uint previous, uint lodCount) {
   return lod;
 }
 
-// CameraPath::evaluate: cubic Hermite with Catmull-Rom tangents, direction renormalised.
-struct PathState {
-  vec3 lookAt;
-  vec3 direction;
-  float distance;
-  float sampleTime;
-};
-
-PathState pathKey(uint k) {
-  const PathKeyGpu p = pathKeys[k];
-  return PathState(p.lookAtTime.xyz, p.directionDistance.xyz, p.directionDistance.w, p.sampleTime.x);
-}
-
-PathState pathTangent(uint first, uint n, uint k) {
-  const uint lo = k > 0u ? k - 1u : k, hi = k + 1u < n ? k + 1u : k;
-  const PathState a = pathKey(first + lo), b = pathKey(first + hi);
-  const float inv = 1.0 / (pathKeys[first + hi].lookAtTime.w - pathKeys[first + lo].lookAtTime.w);
-  return PathState((b.lookAt - a.lookAt) * inv, vec3(0.0),  // the direction is slerped
-                   (b.distance - a.distance) * inv, (b.sampleTime - a.sampleTime) * inv);
-}
-
-// viewspace/camera_path.cpp turnDirection (axis and angle precomputed on the CPU).
-vec3 turnDirection(vec3 a, vec4 turn, float e) {
-  return normalize(a * cos(e * turn.w) + cross(turn.xyz, a) * sin(e * turn.w));
-}
-
-LocalCamera evaluatePath(uint first, uint n, float t) {
-  uint i = 0u;
-  const PathState f = pathKey(first), l = pathKey(first + n - 1u);
-  if (!(t > pathKeys[first].lookAtTime.w)) return LocalCamera(f.lookAt, f.direction, f.distance, f.sampleTime);
-  if (t >= pathKeys[first + n - 1u].lookAtTime.w)
-    return LocalCamera(l.lookAt, l.direction, l.distance, l.sampleTime);
-  while (i + 2u < n && pathKeys[first + i + 1u].lookAtTime.w <= t) ++i;
-  const float t0 = pathKeys[first + i].lookAtTime.w, t1 = pathKeys[first + i + 1u].lookAtTime.w;
-  const float h = t1 - t0, s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
-  const float h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = s3 - 2.0 * s2 + s, h01 = -2.0 * s3 + 3.0 * s2,
-              h11 = s3 - s2;
-  const PathState a = pathKey(first + i), b = pathKey(first + i + 1u);
-  const PathState ta = pathTangent(first, n, i), tb = pathTangent(first, n, i + 1u);
-  // Same association order as the CPU: ((a h00 + ta h10 h) + b h01) + tb h11 h.
-  const vec3 lookAt = ((h00 * a.lookAt + (h10 * h) * ta.lookAt) + h01 * b.lookAt) + (h11 * h) * tb.lookAt;
-  const float dist = ((h00 * a.distance + (h10 * h) * ta.distance) + h01 * b.distance) +
-                     (h11 * h) * tb.distance;
-  const float st = ((h00 * a.sampleTime + (h10 * h) * ta.sampleTime) + h01 * b.sampleTime) +
-                   (h11 * h) * tb.sampleTime;
-  return LocalCamera(lookAt, turnDirection(a.direction, pathKeys[first + i].turn, h01),
-                     max(dist, 0.0), st);
+// crowd/crowd.cpp waveCamera: the two nearest of the archetype's tabulated path samples.
+LocalCamera waveCamera(uint first, float s) {
+  const float x = clamp(s, 0.0, 1.0) * float(VANTAGE_WAVE_SAMPLES - 1u);
+  const uint i = min(uint(x), VANTAGE_WAVE_SAMPLES - 2u);
+  const float f = x - float(i);
+  const WaveSampleGpu a = waveSamples[first + i], b = waveSamples[first + i + 1u];
+  return LocalCamera(a.lookAtTime.xyz + f * (b.lookAtTime.xyz - a.lookAtTime.xyz),
+                     normalize(a.directionDistance.xyz + f * (b.directionDistance.xyz - a.directionDistance.xyz)),
+                     a.directionDistance.w + f * (b.directionDistance.w - a.directionDistance.w),
+                     a.lookAtTime.w + f * (b.lookAtTime.w - a.lookAtTime.w));
 }
 
 float wrapPi(float a) {
@@ -85,18 +48,18 @@ float wrapPi(float a) {
   return a - 3.14159265359;
 }
 
-LocalCamera mapCamera(InstanceGpu inst, CrowdArchetypeGpu arch) {
-  if (inst.info.y == VANTAGE_MAPPING_WAVE) {
+// Instance `index` of instances[], whose mapping kind is `mapping`.
+LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch) {
+  if (mapping == VANTAGE_MAPPING_WAVE) {
+    const vec4 shape = instances[index].shape;
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
-    const float phi = wrapPi(inst.shape.w - frame.wave.x + inst.shape.y);
-    const float s = clamp(0.5 - phi / inst.shape.z, 0.0, 1.0);
-    const float t = arch.params.y + s * (arch.params.z - arch.params.y);
-    return evaluatePath(arch.offsets2.z, arch.offsets2.w, t);
+    const float phi = wrapPi(shape.w - frame.wave.x + shape.y);
+    return waveCamera(arch.offsets2.z, clamp(0.5 - phi / shape.z, 0.0, 1.0));
   }
-  const vec3 p = (inst.inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
+  const vec3 p = (instances[index].inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;
   const float d = length(offset);
   return LocalCamera(arch.defaultLookAt.xyz, d > 1e-6 ? offset / d : arch.fallbackDirection.xyz, d,
-                     frame.cameraPosition.w + inst.shape.y);
+                     frame.cameraPosition.w + instances[index].shape.y);
 }

@@ -122,10 +122,10 @@ VANTAGE_CHECK_LAYOUT(DrawPush, 80);
 struct CrowdArchetypeGpu {
   uvec4 counts;    // x key views, y nodes, z palette entries, w hull triangles
   uvec4 offsets;   // x first key view, y first station, z first pose transform, w first hull
-  uvec4 offsets2;  // x first node (parents), y first palette entry, z first path key, w path keys
+  uvec4 offsets2;  // x first node (parents), y first palette entry, z first wave sample, w samples
   uvec4 stencil;   // x r, y weighting mode, z LOD count, w first vertex colour... (unused)
   vec4 bound;      // xyz centre (character space), w radius
-  vec4 params;     // x timeScale, y wave path start, z wave path end
+  vec4 params;     // x timeScale
   vec4 defaultLookAt;     // xyz
   vec4 fallbackDirection; // xyz: the first key view's direction
 };
@@ -156,13 +156,16 @@ struct PaletteEntryGpu {
 };
 VANTAGE_CHECK_LAYOUT(PaletteEntryGpu, 80);
 
-struct PathKeyGpu {
-  vec4 lookAtTime;         // xyz look-at, w runtime t of the key
+// The wave mapping's local path, tabulated: VANTAGE_WAVE_SAMPLES cameras at uniform steps of
+// the wave parameter s in [0, 1], interpolated linearly (crowd/crowd.h waveCamera, the same
+// arithmetic on both sides): two loads per character instead of a spline's eight keys.
+#define VANTAGE_WAVE_SAMPLES 256u
+
+struct WaveSampleGpu {
+  vec4 lookAtTime;         // xyz look-at, w sampling time
   vec4 directionDistance;  // xyz unit direction, w distance
-  vec4 sampleTime;         // x sampling time
-  vec4 turn;               // the direction's turn to the next key: xyz unit axis, w angle
 };
-VANTAGE_CHECK_LAYOUT(PathKeyGpu, 64);
+VANTAGE_CHECK_LAYOUT(WaveSampleGpu, 32);
 
 // Placement and its inverse are computed once on the CPU (crowd/crowd.cpp placementMatrix):
 // no trigonometry per vertex, and the rigid mapping uses bit-identical matrices on both sides.
