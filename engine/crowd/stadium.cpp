@@ -64,28 +64,43 @@ Character buildStadium(const StadiumOptions& o) {
   p.indexCount = std::uint32_t(c.indices.size());
   c.primitives.push_back(p);
 
-  // The pitch: a grass oval filling the first row's inner edge (a fan around its centre).
-  Material grass;
-  grass.name = "pitch";
-  grass.baseColorFactor = glm::vec4(0.05f, 0.14f, 0.035f, 1.0f);
-  c.materials.push_back(grass);
-  Primitive pitch;
-  pitch.material = 1;
-  pitch.firstVertex = std::uint32_t(c.vertices.size());
-  pitch.firstIndex = std::uint32_t(c.indices.size());
-  Vertex centre;
-  centre.normal = glm::vec3(0, 1, 0);
-  c.vertices.push_back(centre);
-  for (std::uint32_t s = 0; s <= o.segments; ++s) {
-    Vertex v = centre;
-    v.position = onOval(o.innerRadiusX, o.innerRadiusZ, kTwoPi * float(s) / float(o.segments), 0.0f);
-    c.vertices.push_back(v);
+  // The pitch: the first row's inner oval in mown stripes across its length, two shades of grass
+  // alternating; each stripe a quad whose ends follow the oval.
+  for (const glm::vec3 shade : {glm::vec3(0.05f, 0.14f, 0.035f), glm::vec3(0.065f, 0.17f, 0.045f)}) {
+    Material grass;
+    grass.name = "pitch";
+    grass.baseColorFactor = glm::vec4(shade, 1.0f);
+    c.materials.push_back(grass);
   }
-  for (std::uint32_t s = 0; s < o.segments; ++s)  // counter-clockwise seen from above
-    for (std::uint32_t k : {0u, s + 1, s + 2}) c.indices.push_back(pitch.firstVertex + k);
-  pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;
-  pitch.indexCount = std::uint32_t(c.indices.size()) - pitch.firstIndex;
-  c.primitives.push_back(pitch);
+  constexpr std::uint32_t kStripes = 18;
+  const float rx = o.innerRadiusX, rz = o.innerRadiusZ;
+  auto halfDepth = [&](float x) { return rz * std::sqrt(std::max(0.0f, 1.0f - (x / rx) * (x / rx))); };
+  for (std::uint32_t shade = 0; shade < 2; ++shade) {
+    Primitive pitch;
+    pitch.material = 1 + shade;
+    pitch.firstVertex = std::uint32_t(c.vertices.size());
+    pitch.firstIndex = std::uint32_t(c.indices.size());
+    for (std::uint32_t k = shade; k < kStripes; k += 2) {
+      // Each stripe in slices, so its curved ends follow the oval closely.
+      constexpr std::uint32_t kSlices = 4;
+      for (std::uint32_t j = 0; j < kSlices; ++j) {
+        const float x0 = rx * (-1.0f + 2.0f * float(k * kSlices + j) / float(kStripes * kSlices));
+        const float x1 = rx * (-1.0f + 2.0f * float(k * kSlices + j + 1) / float(kStripes * kSlices));
+        const std::uint32_t base = std::uint32_t(c.vertices.size());
+        for (const glm::vec3& corner : {glm::vec3(x0, 0.0f, -halfDepth(x0)), glm::vec3(x1, 0.0f, -halfDepth(x1)),
+                                   glm::vec3(x1, 0.0f, halfDepth(x1)), glm::vec3(x0, 0.0f, halfDepth(x0))}) {
+          Vertex v;
+          v.position = corner;
+          v.normal = glm::vec3(0, 1, 0);
+          c.vertices.push_back(v);
+        }
+        for (std::uint32_t i : {0u, 2u, 1u, 0u, 3u, 2u}) c.indices.push_back(base + i);  // ccw from above
+      }
+    }
+    pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;
+    pitch.indexCount = std::uint32_t(c.indices.size()) - pitch.firstIndex;
+    c.primitives.push_back(pitch);
+  }
   return c;
 }
 
