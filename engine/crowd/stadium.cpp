@@ -12,6 +12,46 @@ glm::vec3 onOval(float rx, float rz, float a, float y) { return {rx * std::sin(a
 
 }  // namespace
 
+// The oval (radii rx, rz) at y = 0 in mown stripes across its length, two shades of grass
+// alternating; each stripe in slices whose ends follow the oval. Two primitives, two materials.
+void addPitch(Character& c, float rx, float rz) {
+  const std::uint32_t firstMaterial = std::uint32_t(c.materials.size());
+  for (const glm::vec3 shade : {glm::vec3(0.05f, 0.14f, 0.035f), glm::vec3(0.065f, 0.17f, 0.045f)}) {
+    Material grass;
+    grass.name = "pitch";
+    grass.baseColorFactor = glm::vec4(shade, 1.0f);
+    c.materials.push_back(grass);
+  }
+  constexpr std::uint32_t kStripes = 18;
+  auto halfDepth = [&](float x) { return rz * std::sqrt(std::max(0.0f, 1.0f - (x / rx) * (x / rx))); };
+  for (std::uint32_t shade = 0; shade < 2; ++shade) {
+    Primitive pitch;
+    pitch.material = firstMaterial + shade;
+    pitch.firstVertex = std::uint32_t(c.vertices.size());
+    pitch.firstIndex = std::uint32_t(c.indices.size());
+    for (std::uint32_t k = shade; k < kStripes; k += 2) {
+      // Each stripe in slices, so its curved ends follow the oval closely.
+      constexpr std::uint32_t kSlices = 4;
+      for (std::uint32_t j = 0; j < kSlices; ++j) {
+        const float x0 = rx * (-1.0f + 2.0f * float(k * kSlices + j) / float(kStripes * kSlices));
+        const float x1 = rx * (-1.0f + 2.0f * float(k * kSlices + j + 1) / float(kStripes * kSlices));
+        const std::uint32_t base = std::uint32_t(c.vertices.size());
+        for (const glm::vec3& corner : {glm::vec3(x0, 0.0f, -halfDepth(x0)), glm::vec3(x1, 0.0f, -halfDepth(x1)),
+                                   glm::vec3(x1, 0.0f, halfDepth(x1)), glm::vec3(x0, 0.0f, halfDepth(x0))}) {
+          Vertex v;
+          v.position = corner;
+          v.normal = glm::vec3(0, 1, 0);
+          c.vertices.push_back(v);
+        }
+        for (std::uint32_t i : {0u, 2u, 1u, 0u, 3u, 2u}) c.indices.push_back(base + i);  // ccw from above
+      }
+    }
+    pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;
+    pitch.indexCount = std::uint32_t(c.indices.size()) - pitch.firstIndex;
+    c.primitives.push_back(pitch);
+  }
+}
+
 Status validateStadium(const StadiumOptions& o) {
   auto bad = [](const char* what, const char* range) { return Error{std::string("stadium.") + what + ": must be " + range}; };
   if (o.rows < 1 || o.rows > 2000) return bad("rows", "in [1, 2000]");
@@ -22,6 +62,15 @@ Status validateStadium(const StadiumOptions& o) {
   if (!(o.seatWidth > 0.1f && o.seatWidth < 100.0f)) return bad("seatWidth", "in (0.1, 100)");
   if (o.segments < 16 || o.segments > 4096) return bad("segments", "in [16, 4096]");
   return Ok{};
+}
+
+Character buildGround(float radius) {
+  Character c;
+  c.sourcePath = "(procedural ground)";
+  c.nodes.push_back(Node{"ground", kNoIndex, Transform{}, 0});
+  c.palette.push_back({0, glm::mat4(1.0f)});
+  addPitch(c, radius, radius);
+  return c;
 }
 
 Character buildStadium(const StadiumOptions& o) {
@@ -64,43 +113,7 @@ Character buildStadium(const StadiumOptions& o) {
   p.indexCount = std::uint32_t(c.indices.size());
   c.primitives.push_back(p);
 
-  // The pitch: the first row's inner oval in mown stripes across its length, two shades of grass
-  // alternating; each stripe a quad whose ends follow the oval.
-  for (const glm::vec3 shade : {glm::vec3(0.05f, 0.14f, 0.035f), glm::vec3(0.065f, 0.17f, 0.045f)}) {
-    Material grass;
-    grass.name = "pitch";
-    grass.baseColorFactor = glm::vec4(shade, 1.0f);
-    c.materials.push_back(grass);
-  }
-  constexpr std::uint32_t kStripes = 18;
-  const float rx = o.innerRadiusX, rz = o.innerRadiusZ;
-  auto halfDepth = [&](float x) { return rz * std::sqrt(std::max(0.0f, 1.0f - (x / rx) * (x / rx))); };
-  for (std::uint32_t shade = 0; shade < 2; ++shade) {
-    Primitive pitch;
-    pitch.material = 1 + shade;
-    pitch.firstVertex = std::uint32_t(c.vertices.size());
-    pitch.firstIndex = std::uint32_t(c.indices.size());
-    for (std::uint32_t k = shade; k < kStripes; k += 2) {
-      // Each stripe in slices, so its curved ends follow the oval closely.
-      constexpr std::uint32_t kSlices = 4;
-      for (std::uint32_t j = 0; j < kSlices; ++j) {
-        const float x0 = rx * (-1.0f + 2.0f * float(k * kSlices + j) / float(kStripes * kSlices));
-        const float x1 = rx * (-1.0f + 2.0f * float(k * kSlices + j + 1) / float(kStripes * kSlices));
-        const std::uint32_t base = std::uint32_t(c.vertices.size());
-        for (const glm::vec3& corner : {glm::vec3(x0, 0.0f, -halfDepth(x0)), glm::vec3(x1, 0.0f, -halfDepth(x1)),
-                                   glm::vec3(x1, 0.0f, halfDepth(x1)), glm::vec3(x0, 0.0f, halfDepth(x0))}) {
-          Vertex v;
-          v.position = corner;
-          v.normal = glm::vec3(0, 1, 0);
-          c.vertices.push_back(v);
-        }
-        for (std::uint32_t i : {0u, 2u, 1u, 0u, 3u, 2u}) c.indices.push_back(base + i);  // ccw from above
-      }
-    }
-    pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;
-    pitch.indexCount = std::uint32_t(c.indices.size()) - pitch.firstIndex;
-    c.primitives.push_back(pitch);
-  }
+  addPitch(c, o.innerRadiusX, o.innerRadiusZ);
   return c;
 }
 

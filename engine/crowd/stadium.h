@@ -22,9 +22,16 @@ struct StadiumOptions {
 
 Status validateStadium(const StadiumOptions& options);
 
-// The stands as a Character: one node, one rigid palette entry, one material (concrete grey),
-// triangles counter-clockwise seen from above/inside. Precondition: validateStadium succeeded.
+// The stands as a Character: one node, one rigid palette entry, concrete-grey rows and a pitch
+// in mown stripes inside the first row (addPitch), triangles counter-clockwise seen from
+// above/inside. Precondition: validateStadium succeeded.
 Character buildStadium(const StadiumOptions& options);
+
+// Appends the pitch: the oval of radii rx, rz at y = 0 in mown stripes (two primitives, two
+// materials). `c` has its node and palette entry.
+void addPitch(Character& c, float rx, float rz);
+// A round patch of that grass alone (a stage for one character).
+Character buildGround(float radius);
 
 // Seat candidates: (x, z) on each row's centre line, `seatWidth` apart, and the direction the
 // seat faces (toward the pitch). Rays cast down through them find the seat surfaces.

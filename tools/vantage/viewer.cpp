@@ -16,6 +16,7 @@
 #include "core/log.h"
 #include "crowd/picking.h"
 #include "crowd/reference.h"
+#include "crowd/stadium.h"
 #include "imgui_layer.h"
 #include "render/scene_renderer.h"
 #include "render/target.h"
@@ -366,9 +367,9 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
   const glm::vec3 target = vs.defaultLookAt();
   float envelope = 0.0f;
   for (const Station& s : vs.stations()) envelope = std::max(envelope, s.distance);
-  float distance = 2.5f * envelope;
+  float distance = 1.6f * envelope;
   float yaw = std::atan2(-first.direction.x, first.direction.z);
-  float pitch = std::asin(std::clamp(-first.direction.y, -1.0f, 1.0f));
+  float pitch = std::min(std::asin(std::clamp(-first.direction.y, -1.0f, 1.0f)) + 0.3f, 1.4f);  // a little above
   float sampleTime = first.time;
   float minTime = first.time, maxTime = first.time;
   for (const KeyView& k : vs.keyViews()) minTime = std::min(minTime, k.time), maxTime = std::max(maxTime, k.time);
@@ -386,9 +387,9 @@ int viewViewSpace(gpu::Context& gpu, GLFWwindow* window, const LoadedViewSpace& 
     return c;
   };
 
-  render::SceneRenderOptions ro;
-  ro.lighting.shadows = false;  // nothing to fall on
-  return runViewer(gpu, window, crowd, nullptr, ro, options,
+  // The character stands on a patch of grass, its shadow on it.
+  const Character ground = buildGround(std::max(2.0f * envelope, 3.0f));
+  return runViewer(gpu, window, crowd, &ground, render::SceneRenderOptions{}, options,
                    [&](VkExtent2D extent, float, const render::CrowdRenderer::FrameCounts&, float averageMs) {
     const ImGuiIO& io = ImGui::GetIO();
     // Dragging orbits the camera and traces its path; the wheel moves it in and out.
