@@ -92,26 +92,39 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
 }
 
-class SceneRenderSync : public test::GpuTest {
+class SceneRenderSync : public test::GpuTest,
+                        public ::testing::WithParamInterface<render::CrowdSkinning> {
  protected:
   bool syncValidation() const override { return true; }
 };
 
-TEST_F(SceneRenderSync, FramesInFlightHaveNoHazards) {
-  const Scene scene = test::loadWaveScene(400);
+TEST_P(SceneRenderSync, FramesInFlightHaveNoHazards) {
+  const Scene scene = test::loadWaveScene(2000);
   ASSERT_TRUE(scene.hasStadium);
   gpu::FrameRing frames(*ctx_);
   render::SceneRenderOptions options;
   options.lighting = scene.lighting;
   options.lighting.shadowMapSize = 256;
+  options.crowd.skinning = GetParam();  // the shadow pass draws what the colour pass draws
   render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                  render::kDepthFormat, frames.size(), options);
+  const VkExtent2D extent{320, 180};
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < frames.size(); ++i)
-    targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, VkExtent2D{96, 64}));
+    targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, extent));
+  // Close to the first rows, so that meshes (both levels) and impostors are drawn and cast.
+  std::uint32_t meshes = 0, impostors = 0;
   for (int f = 0; f < 6; ++f) {
     gpu::FrameSlot& slot = frames.begin();
-    renderer.update(slot.index, scene.camera(0.3f * float(f)), {96, 64});
+    if (f >= int(frames.size())) {  // that slot's frame has retired: its counts are valid
+      const auto counts = renderer.crowd().frameCounts(slot.index);
+      for (std::size_t b = 0; b < counts.perBucket.size(); ++b)
+        (b % VANTAGE_MAX_LODS == 2 ? impostors : meshes) += counts.perBucket[b];
+    }
+    GlobalCamera cam = scene.camera(0.3f * float(f));
+    cam.position = {0.5f * float(f), 2.0f, -18.0f};
+    cam.lookAt = {0.0f, 2.0f, -30.0f};
+    renderer.update(slot.index, cam, extent);
     renderer.recordBeforeRendering(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
     renderer.recordDraw(slot.cmd, slot.index);
@@ -119,7 +132,16 @@ TEST_F(SceneRenderSync, FramesInFlightHaveNoHazards) {
     frames.submit(slot);
   }
   frames.waitAll();
+  EXPECT_GT(meshes, 0u);
+  EXPECT_GT(impostors, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Skinning, SceneRenderSync,
+                         ::testing::Values(render::CrowdSkinning::kVertexShader,
+                                           render::CrowdSkinning::kCompute),
+                         [](const auto& p) {
+                           return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
+                         });
 
 }  // namespace
 }  // namespace vantage
