@@ -88,6 +88,7 @@ case $case_name in
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["device"] and d["driver"] and "lp_num_threads" in d and d["startup_ms"] > 0
+assert d["input"].endswith("two_lookats_2.json") and d["shadows"] is False  # the grid: no stands
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
               "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",

@@ -354,6 +354,8 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   out["driver"] = gpu.info().driverVersion;
   out["lp_num_threads"] = lp ? std::atoi(lp) : 0;
   out["size"] = std::to_string(options->size.width) + "x" + std::to_string(options->size.height);
+  out["input"] = args->positional[0];
+  out["shadows"] = scene.lighting.shadows && options->shadows;  // the sun's shadow pass drawn
   out["results"] = nlohmann::json::array();
   for (const BenchResult& r : results) {
     nlohmann::json j;
