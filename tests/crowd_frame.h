@@ -29,6 +29,13 @@ inline render::CrowdRenderer::Readback renderCrowdFrame(
   return renderer.readBack();
 }
 
+// Both skinning modes as test parameters, named for the test list.
+inline const auto kSkinningModes =
+    ::testing::Values(render::CrowdSkinning::kVertexShader, render::CrowdSkinning::kCompute);
+inline std::string skinningName(const ::testing::TestParamInfo<render::CrowdSkinning>& p) {
+  return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
+}
+
 // The shipped Mexican-wave scene with `characters` characters (fails the test if it cannot load).
 inline Scene loadWaveScene(std::uint32_t characters) {
   SceneLoadOptions options;

@@ -425,12 +425,7 @@ TEST_P(GpuCrowdSyncModes, FramesInFlightHaveNoHazards) {
   frames.waitAll();
 }
 
-INSTANTIATE_TEST_SUITE_P(Skinning, GpuCrowdSyncModes,
-                         ::testing::Values(render::CrowdSkinning::kVertexShader,
-                                           render::CrowdSkinning::kCompute),
-                         [](const auto& p) {
-                           return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
-                         });
+INSTANTIATE_TEST_SUITE_P(Skinning, GpuCrowdSyncModes, test::kSkinningModes, test::skinningName);
 
 }  // namespace
 }  // namespace vantage

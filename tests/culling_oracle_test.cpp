@@ -22,17 +22,16 @@ namespace {
 class CullingOracle : public test::GpuTest {};
 
 TEST_F(CullingOracle, EveryCharacterARayHitsIsVisible) {
-  const Scene loaded = test::loadWaveScene(1500);
-  const Scene* scene = &loaded;
-  ASSERT_FALSE(scene->crowd.instances.empty());
-  const Crowd& crowd = scene->crowd;
+  const Scene scene = test::loadWaveScene(1500);
+  ASSERT_FALSE(scene.crowd.instances.empty());
+  const Crowd& crowd = scene.crowd;
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
   const VkExtent2D extent{160, 90};
   render::OffscreenTarget target(*ctx_, extent);
   RTCDevice device = rtcNewDevice(nullptr);
   ASSERT_NE(device, nullptr);
   for (float t : {0.0f, 3.0f, 7.5f, 12.0f}) {
-    const GlobalCamera cam = scene->camera(t);
+    const GlobalCamera cam = scene.camera(t);
     const auto rb = test::renderCrowdFrame(*ctx_, renderer, target, cam);
 
     // Every character's CPU-posed triangles; geometry ids follow attachment order = instance index.

@@ -136,12 +136,7 @@ TEST_P(SceneRenderSync, FramesInFlightHaveNoHazards) {
   EXPECT_GT(impostors, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Skinning, SceneRenderSync,
-                         ::testing::Values(render::CrowdSkinning::kVertexShader,
-                                           render::CrowdSkinning::kCompute),
-                         [](const auto& p) {
-                           return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
-                         });
+INSTANTIATE_TEST_SUITE_P(Skinning, SceneRenderSync, test::kSkinningModes, test::skinningName);
 
 }  // namespace
 }  // namespace vantage

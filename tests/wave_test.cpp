@@ -23,14 +23,13 @@ float angleDiff(float a, float b) {
 }
 
 TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
-  const Scene loaded = test::loadWaveScene(3000);
-  const Scene* scene = &loaded;
-  ASSERT_FALSE(scene->crowd.instances.empty());
-  const Crowd& crowd = scene->crowd;
+  const Scene scene = test::loadWaveScene(3000);
+  ASSERT_FALSE(scene.crowd.instances.empty());
+  const Crowd& crowd = scene.crowd;
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
   const VkExtent2D extent{160, 90};
   render::OffscreenTarget target(*ctx_, extent);
-  auto frame = [&](float t) { return test::renderCrowdFrame(*ctx_, renderer, target, scene->camera(t)); };
+  auto frame = [&](float t) { return test::renderCrowdFrame(*ctx_, renderer, target, scene.camera(t)); };
   // Azimuth (around the wave centre) of the visible characters whose local camera is nearest
   // the crest key view.
   auto crestAzimuth = [&](const render::CrowdRenderer::Readback& rb, std::size_t* count) {
@@ -58,8 +57,8 @@ TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
   const float crest1 = crestAzimuth(b, &n1);
   ASSERT_GT(n0, 10u);
   ASSERT_GT(n1, 10u);
-  const float look0 = waveAzimuth(crowd, scene->camera(t0).lookAt);
-  const float look1 = waveAzimuth(crowd, scene->camera(t1).lookAt);
+  const float look0 = waveAzimuth(crowd, scene.camera(t0).lookAt);
+  const float look1 = waveAzimuth(crowd, scene.camera(t1).lookAt);
   const float width = crowd.instances[0].waveWidth;
   EXPECT_LT(angleDiff(crest0, look0), 0.25f * width) << "crest not in front of the look-at at t0";
   EXPECT_LT(angleDiff(crest1, look1), 0.25f * width) << "crest not in front of the look-at at t1";

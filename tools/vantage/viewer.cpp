@@ -246,12 +246,14 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
   std::uint32_t frame = 0;
   glm::vec2 pressAt{-1.0f};
   glm::vec2 lastCursor{0.0f};
+  auto flyForward = [&] {
+    return glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
+  };
   auto camera = [&] {
     if (!fly) return scene.camera(time);
     GlobalCamera c = scene.camera(time);  // the path's lens and animation time
-    const glm::vec3 forward(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
     c.position = flyPosition;
-    c.lookAt = flyPosition + forward * lookDistance;
+    c.lookAt = flyPosition + flyForward() * lookDistance;
     return c;
   };
   auto pick = [&](const glm::vec2& pixel, VkExtent2D extent) {
@@ -273,7 +275,7 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
     // Input the UI does not take: fly with WASD/QE and the right mouse; click to pick.
     const glm::vec2 cursor = cursorPixels(window, extent);
     if (fly && !io.WantCaptureKeyboard) {
-      const glm::vec3 forward(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
+      const glm::vec3 forward = flyForward();
       const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
       const float step = flySpeed * dt * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 4.0f : 1.0f);
       auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
