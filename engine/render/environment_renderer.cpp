@@ -92,20 +92,21 @@ EnvironmentRenderer::~EnvironmentRenderer() {
 }
 
 void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame,
-                                 VkExtent2D extent) {
+                                 const GlobalCamera& camera, VkExtent2D extent, const Lighting& lighting) {
   std::memcpy(frames_[slot].mapped(), &frame, sizeof frame);
+  const glm::mat4 inverseViewProj = glm::inverse(frame.viewProj);
   // Each band's colour is the sky's at the elevation of the ray through its middle row.
   std::vector<SkyBand>& bands = sky_[slot];
   bands.clear();
-  const glm::vec3 eye(frame.cameraPosition);
+  const glm::vec3 eye = camera.position;
   for (std::uint32_t i = 0; i < kSkyBands; ++i) {
     const std::uint32_t y0 = extent.height * i / kSkyBands, y1 = extent.height * (i + 1) / kSkyBands;
     if (y1 <= y0) continue;
     const float ndcY = (float(y0 + y1) / float(extent.height)) - 1.0f;  // the band's middle
-    const glm::vec4 far = frame.inverseViewProj * glm::vec4(0.0f, ndcY, 1.0f, 1.0f);
+    const glm::vec4 far = inverseViewProj * glm::vec4(0.0f, ndcY, 1.0f, 1.0f);
     const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - eye);
     const float up = std::clamp(d.y, 0.0f, 1.0f);
-    const glm::vec3 c = glm::mix(glm::vec3(frame.skyHorizon), glm::vec3(frame.skyZenith), up * (2.0f - up));
+    const glm::vec3 c = glm::mix(lighting.skyHorizon, lighting.skyZenith, up * (2.0f - up));
     SkyBand b;
     b.rect = {{{0, std::int32_t(y0)}, {extent.width, y1 - y0}}, 0, 1};
     b.color = {{c.r, c.g, c.b, 1.0f}};

@@ -14,6 +14,8 @@
 #include <vulkan/vulkan.h>
 
 #include "asset/character.h"
+#include "core/lighting.h"
+#include "crowd/crowd.h"
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
 #include "vantage/gpu_types.h"
@@ -36,8 +38,9 @@ class EnvironmentRenderer {
   glm::vec3 boundsMax() const { return boundsMax_; }
   std::uint32_t triangleCount() const { return indexCount_ / 3; }
 
-  // `extent`: the viewport the frame is drawn at.
-  void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, VkExtent2D extent);
+  // The scenery's constants, and the sky for `camera` at `extent` (its gradient from `lighting`).
+  void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, const GlobalCamera& camera,
+              VkExtent2D extent, const Lighting& lighting);
   // Inside dynamic rendering, first: the sky over the whole colour attachment.
   void recordSky(VkCommandBuffer cb, std::uint32_t slot);
   // Inside dynamic rendering: the scenery (after the crowd, so the depth test rejects what the

@@ -100,17 +100,14 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   const float aspect = float(viewport.width) / float(std::max(viewport.height, 1u));
   gpu::EnvironmentFrameGpu f{};
   f.viewProj = camera.projection(aspect) * camera.view();
-  f.inverseViewProj = glm::inverse(f.viewProj);
   f.lightViewProj = shadow_.viewProj;
   f.cameraPosition = glm::vec4(camera.position, camera.time);
   f.lightDirection = glm::vec4(glm::normalize(l.direction), 0.0f);
   f.lightColor = glm::vec4(l.color, l.intensity);
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
-  f.skyHorizon = glm::vec4(l.skyHorizon, 0.0f);
-  f.skyZenith = glm::vec4(l.skyZenith, 0.0f);
   f.shadow = glm::vec4(settings.shadow.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
-  environment_->update(slot, f, viewport);
+  environment_->update(slot, f, camera, viewport, l);
 }
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {

@@ -235,21 +235,18 @@ struct CrowdFrameGpu {
 };
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 416);
 
-// Static scenery (the stands, the pitch) and the sky: per-frame constants (uniform buffer).
+// Static scenery (the stands, the pitch): per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {
   mat4 viewProj;
-  mat4 inverseViewProj;  // the sky's view rays (CPU side)
   mat4 lightViewProj;    // as CrowdFrameGpu
   vec4 cameraPosition;
   vec4 lightDirection;   // xyz unit direction the light travels
   vec4 lightColor;       // rgb, w intensity
   vec4 ambientColor;
   vec4 skyColor;         // hemisphere ambient from above
-  vec4 skyHorizon;       // the sky gradient's colours (linear; CPU side)
-  vec4 skyZenith;
   vec4 shadow;           // as CrowdFrameGpu
 };
-VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 320);
+VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 224);
 
 // One world-space vertex of the static scenery (vertex pulling).
 struct EnvironmentVertexGpu {
