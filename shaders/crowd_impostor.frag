@@ -1,7 +1,10 @@
 #version 460
-// Impostor texel times tint; the tile's empty texels are cut out (alpha test keeps depth right).
+// Impostor texel times tint, both sRGB-encoded (the atlas is stored and filtered encoded: the
+// product is the encoded product to within rounding); the tile's empty texels are cut out
+// (alpha test keeps depth right).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
+#include "vantage/srgb.glsl"
 
 layout(set = 0, binding = 8) uniform sampler2D atlas;
 
@@ -12,5 +15,5 @@ layout(location = 0) out vec4 outColor;
 void main() {
   const vec4 texel = texture(atlas, inUv);
   if (texel.a < 0.5) discard;
-  outColor = vec4(texel.rgb * inTint, 1.0);
+  outColor = vec4(targetColorFromSrgb(texel.rgb * inTint), 1.0);
 }

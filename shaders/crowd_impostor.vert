@@ -14,9 +14,10 @@ layout(std430, set = 0, binding = 9) readonly buffer Rows { ImpostorRowGpu rows[
 layout(set = 0, binding = 8) uniform sampler2D atlasForSize;  // the atlas; only its size here
 
 layout(location = 0) out vec2 outUv;
-layout(location = 1) out vec3 outTint;
+layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
 
 #include "vantage/lod_colors.glsl"
+#include "vantage/srgb.glsl"
 
 void main() {
   // Four corners per character (two indexed triangles), the bucket's characters in one instance.
@@ -48,6 +49,6 @@ void main() {
   const vec2 lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row) / float(imp.rows.y)) + inset;
   const vec2 hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), float(row + 1u) / float(imp.rows.y)) - inset;
   outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
-  outTint = frame.options.w != 0u ? lodColor(2u) : inst.tint.rgb;
+  outTint = encodeSrgb(frame.options.w != 0u ? lodColor(2u) : inst.tint.rgb);
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

@@ -7,12 +7,14 @@ layout(std140, set = 0, binding = 0) uniform Frame { EnvironmentFrameGpu frame; 
 layout(set = 0, binding = 2) uniform sampler2DShadow shadowMap;
 
 #include "vantage/shadow.glsl"
+#include "vantage/srgb.glsl"
 
 layout(location = 0) in vec3 inShadowCoord;
-layout(location = 1) in vec3 inAmbient;
-layout(location = 2) in vec3 inSun;
+layout(location = 1) in vec3 inSunlit;     // sRGB-encoded
+layout(location = 2) in vec3 inShadowed;   // sRGB-encoded
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  outColor = vec4(inAmbient + inSun * sunLightAt(shadowMap, inShadowCoord, frame.shadow), 1.0);
+  const float visible = sunVisibility(shadowMap, inShadowCoord, frame.shadow);
+  outColor = vec4(targetColorFromSrgb(mix(inShadowed, inSunlit, visible)), 1.0);
 }

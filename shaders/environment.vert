@@ -9,10 +9,14 @@ layout(std140, set = 0, binding = 0) uniform Frame { EnvironmentFrameGpu frame; 
 layout(std430, set = 0, binding = 1) readonly buffer Vertices { EnvironmentVertexGpu vertices[]; };
 
 #include "vantage/shadow.glsl"
+#include "vantage/srgb.glsl"
 
 layout(location = 0) out vec3 outShadowCoord;
-layout(location = 1) out vec3 outAmbient;  // base colour x hemisphere ambient
-layout(location = 2) out vec3 outSun;      // base colour x sun (unshadowed); 0 facing away
+// The vertex's colour in full sun and in full shadow, sRGB-encoded: the fragment shader blends
+// the two by the shadow map's visibility (exact where it is 0 or 1, the blend of the encoded
+// colours across a soft edge) and writes the result without encoding it per pixel.
+layout(location = 1) out vec3 outSunlit;
+layout(location = 2) out vec3 outShadowed;
 
 void main() {
   const EnvironmentVertexGpu v = vertices[gl_VertexIndex];
@@ -21,7 +25,9 @@ void main() {
   if (dot(n, frame.cameraPosition.xyz - v.position.xyz) < 0.0) n = -n;
   const float diffuse = max(dot(n, -frame.lightDirection.xyz), 0.0);
   outShadowCoord = shadowCoord(v.position.xyz, n, frame.lightViewProj, frame.shadow);
-  outAmbient = v.color.rgb * mix(frame.ambientColor.rgb, frame.skyColor.rgb, 0.5 + 0.5 * n.y);
-  outSun = v.color.rgb * frame.lightColor.rgb * (frame.lightColor.w * diffuse);
+  const vec3 ambient = v.color.rgb * mix(frame.ambientColor.rgb, frame.skyColor.rgb, 0.5 + 0.5 * n.y);
+  const vec3 sun = v.color.rgb * frame.lightColor.rgb * (frame.lightColor.w * diffuse);
+  outSunlit = encodeSrgb(ambient + sun);
+  outShadowed = encodeSrgb(ambient + sun * (1.0 - frame.shadow.x));
   gl_Position = frame.viewProj * vec4(v.position.xyz, 1.0);
 }

@@ -3,6 +3,7 @@
 // Two-sided: the normal faces the viewer, so mirrored or open meshes never look inside-out.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
+#include "vantage/srgb.glsl"
 
 layout(std140, set = 0, binding = 2) uniform Frame { FrameUniforms frame; };
 layout(std430, set = 0, binding = 3) readonly buffer Materials { MaterialGpu materials[]; };
@@ -10,7 +11,7 @@ layout(set = 0, binding = 4) uniform sampler2D textures[VANTAGE_MAX_TEXTURES];
 
 layout(push_constant) uniform Push { DrawPush push; };
 // Untextured materials get their own pipeline: on lavapipe even a skipped texture fetch costs.
-layout(constant_id = 0) const bool kTextured = true;
+layout(constant_id = 1) const bool kTextured = true;
 
 layout(location = 0) in vec3 inWorldPos;
 layout(location = 1) in vec3 inNormal;
@@ -30,5 +31,5 @@ void main() {
   const float up = 0.5 + 0.5 * n.y;
   const vec3 ambient = mix(frame.ambientColor.rgb, frame.skyColor.rgb, up);
   const vec3 lit = base.rgb * (ambient + frame.lightColor.rgb * frame.lightColor.w * diffuse);
-  outColor = vec4(lit, 1.0);  // the sRGB target encodes
+  outColor = vec4(targetColor(lit), 1.0);
 }

@@ -1,6 +1,7 @@
 // A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
-// projects the character onto the scenery and nowhere else, and frames in flight through the
-// shadow pass, crowd, scenery and sky have no hazards (synchronization validation).
+// projects the character onto the scenery and nowhere else; a UNORM target (the shaders encode
+// sRGB) shows the frame an _SRGB target does; frames in flight through the shadow pass, crowd,
+// scenery and sky have no hazards (synchronization validation).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -20,8 +21,9 @@ constexpr VkExtent2D kSize{192, 144};
 
 // One frame of `renderer` into an offscreen target, read back.
 std::vector<std::uint8_t> renderScene(gpu::Context& ctx, render::SceneRenderer& renderer,
-                                      const GlobalCamera& camera) {
-  render::OffscreenTarget target(ctx, kSize);
+                                      const GlobalCamera& camera,
+                                      VkFormat format = render::kOffscreenColorFormat) {
+  render::OffscreenTarget target(ctx, kSize, format);
   renderer.update(0, camera, kSize);
   ctx.submitAndWait([&](VkCommandBuffer cb) {
     renderer.recordBeforeRendering(cb, 0);
@@ -90,6 +92,37 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   EXPECT_NEAR(luminanceAt(a, cam, sunny), luminanceAt(b, cam, sunny), 2.0f);
   // Far from the character the two frames agree too: no self-shadowing of the pitch.
   EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
+}
+
+TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {
+  // The wave scene close to the first rows: meshes, impostors, stands, pitch, shadows and sky.
+  const Scene scene = test::loadWaveScene(2000);
+  render::SceneRenderOptions options;
+  options.lighting = scene.lighting;
+  options.lighting.shadowMapSize = 512;
+  GlobalCamera cam = scene.camera(0.0f);
+  cam.position = {0.0f, 2.0f, -18.0f};
+  cam.lookAt = {0.0f, 4.0f, -30.0f};
+  std::vector<std::uint8_t> frames[2];
+  const VkFormat formats[2] = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM};
+  for (int i = 0; i < 2; ++i) {
+    render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, formats[i], render::kDepthFormat, 1,
+                                   options);
+    frames[i] = renderScene(*ctx_, renderer, cam, formats[i]);
+  }
+  ASSERT_EQ(frames[0].size(), frames[1].size());
+  // The shaders' encode is within half a step of the exact curve; scenery and impostors blend
+  // encoded colours (soft shadow edges, filtered atlas texels): a step or two apart there.
+  std::size_t close = 0, pixels = frames[0].size() / 4;
+  double sum = 0.0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(frames[0][4 * p + c]) - int(frames[1][4 * p + c])));
+    close += worst <= 2;
+    sum += worst;
+  }
+  EXPECT_GT(double(close) / double(pixels), 0.999);
+  EXPECT_LT(sum / double(pixels), 0.5);
 }
 
 class SceneRenderSync : public test::GpuTest,

@@ -174,8 +174,8 @@ Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsag
 }
 
 Image uploadImageRgba8(Context& ctx, std::uint32_t width, std::uint32_t height,
-                       std::span<const std::uint8_t> rgba) {
-  Image image(ctx, {width, height}, VK_FORMAT_R8G8B8A8_SRGB,
+                       std::span<const std::uint8_t> rgba, VkFormat format) {
+  Image image(ctx, {width, height}, format,
               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
               VK_IMAGE_ASPECT_COLOR_BIT);
   Buffer staging(ctx, rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kUpload);

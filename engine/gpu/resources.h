@@ -88,9 +88,10 @@ Buffer uploadBuffer(Context& ctx, std::span<const T> data, VkBufferUsageFlags us
   return uploadBuffer(ctx, std::as_bytes(data), usage);
 }
 
-// Creates a sampled RGBA8 sRGB image from pixels and leaves it in SHADER_READ_ONLY_OPTIMAL.
+// Creates a sampled RGBA8 image from pixels and leaves it in SHADER_READ_ONLY_OPTIMAL. `format`:
+// _SRGB (samples decode to linear) or _UNORM (samples as stored).
 Image uploadImageRgba8(Context& ctx, std::uint32_t width, std::uint32_t height,
-                       std::span<const std::uint8_t> rgba);
+                       std::span<const std::uint8_t> rgba, VkFormat format = VK_FORMAT_R8G8B8A8_SRGB);
 
 // One image layout transition with explicit stages and accesses (synchronization2).
 void imageBarrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect,

@@ -23,12 +23,17 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(Context& ctx, GLFWwindow* w
   std::vector<VkSurfaceFormatKHR> formats(count);
   vkGetPhysicalDeviceSurfaceFormatsKHR(ctx.physicalDevice(), sc->surface_, &count, formats.data());
   if (formats.empty()) return Error{"the window surface offers no formats"};
-  // Prefer an sRGB format so shaders write linear colour, as in the offscreen path.
+  // Prefer an 8-bit UNORM format shown as sRGB: Vantage's shaders write encoded colour there, as
+  // in the offscreen path (render/target.h); an _SRGB format next (the target encodes).
+  auto rank = [](const VkSurfaceFormatKHR& f) {
+    if (f.colorSpace != VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return 0;
+    if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) return 2;
+    if (f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) return 1;
+    return 0;
+  };
   VkSurfaceFormatKHR chosen = formats[0];
   for (const VkSurfaceFormatKHR& f : formats)
-    if ((f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) &&
-        f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR)
-      chosen = f;
+    if (rank(f) > rank(chosen)) chosen = f;
   sc->format_ = chosen.format;
   sc->colorSpace_ = chosen.colorSpace;
   VkSurfaceCapabilitiesKHR caps;

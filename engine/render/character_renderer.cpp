@@ -5,6 +5,7 @@
 
 #include "core/log.h"
 #include "gpu/check.h"
+#include "render/target.h"
 #include "vantage_shaders.h"
 
 namespace vantage::render {
@@ -142,11 +143,10 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx_.pipelineCache();
+  const FragmentConstants textured(colorFormat), untextured(colorFormat, false);
+  desc.fragmentSpecialization = textured.info();
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
-  const VkBool32 untextured = VK_FALSE;
-  const VkSpecializationMapEntry entry{0, 0, sizeof untextured};
-  const VkSpecializationInfo spec{1, &entry, sizeof untextured, &untextured};
-  desc.fragmentSpecialization = &spec;
+  desc.fragmentSpecialization = untextured.info();
   untextured_ = gpu::createGraphicsPipeline(dev, desc);
 }
 

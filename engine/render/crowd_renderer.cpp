@@ -333,6 +333,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx_.pipelineCache();
+  const FragmentConstants fragment(colorFormat);
+  desc.fragmentSpecialization = fragment.info();
   draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
   const VkBool32 noSkin = VK_FALSE;
   const VkSpecializationMapEntry entry{0, 0, sizeof noSkin};

@@ -6,6 +6,7 @@
 
 #include "anim/pose.h"
 #include "gpu/check.h"
+#include "render/target.h"
 #include "vantage_shaders.h"
 
 namespace vantage::render {
@@ -23,7 +24,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
                                          VkFormat colorFormat, VkFormat depthFormat,
                                          std::span<const VkImageView> shadowMaps,
                                          VkSampler shadowSampler)
-    : ctx_(ctx) {
+    : ctx_(ctx), colorFormat_(colorFormat) {
   const VkDevice dev = ctx.device();
   // World-space vertices with their material's base colour; LOD 0 only.
   std::vector<gpu::EnvironmentVertexGpu> verts;
@@ -62,6 +63,8 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx.pipelineCache();
+  const FragmentConstants fragment(colorFormat);
+  desc.fragmentSpecialization = fragment.info();
   scenery_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 
   const auto slots = std::uint32_t(shadowMaps.size());
@@ -106,7 +109,8 @@ void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrame
     const glm::vec4 far = inverseViewProj * glm::vec4(0.0f, ndcY, 1.0f, 1.0f);
     const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - eye);
     const float up = std::clamp(d.y, 0.0f, 1.0f);
-    const glm::vec3 c = glm::mix(lighting.skyHorizon, lighting.skyZenith, up * (2.0f - up));
+    const glm::vec4 c = targetColor(colorFormat_, glm::vec4(glm::mix(lighting.skyHorizon, lighting.skyZenith,
+                                                                     up * (2.0f - up)), 1.0f));
     SkyBand b;
     b.rect = {{{0, std::int32_t(y0)}, {extent.width, y1 - y0}}, 0, 1};
     b.color = {{c.r, c.g, c.b, 1.0f}};

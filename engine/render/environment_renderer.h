@@ -49,6 +49,7 @@ class EnvironmentRenderer {
 
  private:
   gpu::Context& ctx_;
+  VkFormat colorFormat_;  // the sky's clear colours are stored as it says
   std::uint32_t indexCount_ = 0;
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;

@@ -91,7 +91,8 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
       }
     }
   }
-  atlas.image = gpu::uploadImageRgba8(ctx, width, height, pixels);
+  // Sampled as stored: the impostor shader tints and writes encoded colour (vantage/srgb.glsl).
+  atlas.image = gpu::uploadImageRgba8(ctx, width, height, pixels, VK_FORMAT_R8G8B8A8_UNORM);
   return atlas;
 }
 

@@ -14,7 +14,7 @@
 namespace vantage::render {
 
 struct ImpostorAtlas {
-  gpu::Image image;                                 // RGBA8 sRGB, shader-readable
+  gpu::Image image;                                 // RGBA8 UNORM holding sRGB-encoded texels
   std::uint32_t tileSize = 64, columns = VANTAGE_IMPOSTOR_YAW_BINS, rowCount = 0;
   std::vector<gpu::ImpostorArchetypeGpu> archetypes;  // per archetype: its first row
   std::vector<gpu::ImpostorRowGpu> rows;              // per row (key pose): the tiles' frame

@@ -2,10 +2,33 @@
 
 #include <cstring>
 
+#include <glm/gtc/color_space.hpp>
+
 namespace vantage::render {
 
-void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkImage depth,
-                    VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor) {
+bool shadersEncodeSrgb(VkFormat colorFormat) {
+  switch (colorFormat) {
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_A8B8G8R8_UNORM_PACK32:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+    case VK_FORMAT_A2R10G10B10_UNORM_PACK32:
+      return true;
+    default:
+      return false;
+  }
+}
+
+glm::vec4 targetColor(VkFormat colorFormat, const glm::vec4& linear) {
+  if (!shadersEncodeSrgb(colorFormat)) return linear;
+  return glm::vec4(glm::convertLinearToSRGB(glm::clamp(glm::vec3(linear), 0.0f, 1.0f)), linear.a);
+}
+
+FragmentConstants::FragmentConstants(VkFormat colorFormat, bool withTextures)
+    : encodeSrgb(shadersEncodeSrgb(colorFormat) ? VK_TRUE : VK_FALSE), textured(withTextures ? VK_TRUE : VK_FALSE) {}
+
+void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkFormat colorFormat,
+                    VkImage depth, VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor) {
   // Previous users of the colour image (an earlier frame's copy or present) finish before the
   // clear writes it; the layout change from UNDEFINED discards old contents.
   gpu::imageBarrier(cb, color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -28,7 +51,8 @@ void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, Vk
   colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  colorAttachment.clearValue.color = {{clearColor.r, clearColor.g, clearColor.b, clearColor.a}};
+  const glm::vec4 clear = targetColor(colorFormat, clearColor);
+  colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
   VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depthAttachment.imageView = depthView;
   depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -50,8 +74,8 @@ void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, Vk
   vkCmdSetScissor(cb, 0, 1, &scissor);
 }
 
-OffscreenTarget::OffscreenTarget(gpu::Context& ctx, VkExtent2D extent)
-    : color_(ctx, extent, kOffscreenColorFormat,
+OffscreenTarget::OffscreenTarget(gpu::Context& ctx, VkExtent2D extent, VkFormat colorFormat)
+    : color_(ctx, extent, colorFormat,
              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
              VK_IMAGE_ASPECT_COLOR_BIT),
       depth_(ctx, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
@@ -60,8 +84,8 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, VkExtent2D extent)
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::kReadback) {}
 
 void OffscreenTarget::begin(VkCommandBuffer cb, const glm::vec4& clearColor) {
-  beginRendering(cb, color_.handle(), color_.view(), depth_.handle(), depth_.view(), extent(),
-                 clearColor);
+  beginRendering(cb, color_.handle(), color_.view(), color_.format(), depth_.handle(), depth_.view(),
+                 extent(), clearColor);
 }
 
 void OffscreenTarget::endAndCopy(VkCommandBuffer cb) {

@@ -12,17 +12,43 @@
 
 namespace vantage::render {
 
-inline constexpr VkFormat kOffscreenColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+// Colour targets hold sRGB-encoded 8-bit colour. Vantage's own are UNORM and its fragment shaders
+// write encoded values (vantage/srgb.glsl): lavapipe's encode on store into an _SRGB target costs
+// more than the shaders' (3-5 ms of a 10,000-character frame at 1280x720). Renderers accept any
+// colour format and ask shadersEncodeSrgb(): _SRGB targets encode themselves, float (HDR) targets
+// get linear colour.
+inline constexpr VkFormat kOffscreenColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// Whether fragment shaders encode sRGB themselves for this colour format (the UNORM display
+// formats: 8-bit RGBA/BGRA and 10-bit).
+bool shadersEncodeSrgb(VkFormat colorFormat);
+// A linear colour as the target stores it: what clears write.
+glm::vec4 targetColor(VkFormat colorFormat, const glm::vec4& linear);
+
+// The fragment shaders' specialization constants: id 0 kEncodeSrgb (vantage/srgb.glsl, every
+// colour pass), id 1 kTextured (mesh.frag). info() points into the object.
+struct FragmentConstants {
+  VkBool32 encodeSrgb = VK_FALSE;
+  VkBool32 textured = VK_TRUE;
+  VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(VkBool32)}, {1, sizeof(VkBool32), sizeof(VkBool32)}};
+  VkSpecializationInfo spec{2, entries, 2 * sizeof(VkBool32), &encodeSrgb};
+
+  explicit FragmentConstants(VkFormat colorFormat, bool withTextures = true);
+  FragmentConstants(const FragmentConstants&) = delete;
+  FragmentConstants& operator=(const FragmentConstants&) = delete;
+  const VkSpecializationInfo* info() const { return &spec; }
+};
+
 // Transitions `color` (from UNDEFINED: its old contents are discarded) and `depth` to attachment
-// layouts, begins dynamic rendering with clears, and sets a full-extent viewport and scissor.
-void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkImage depth,
-                    VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor);
+// layouts, begins dynamic rendering with clears (`clearColor` linear, stored as the format
+// says), and sets a full-extent viewport and scissor.
+void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkFormat colorFormat,
+                    VkImage depth, VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor);
 
 class OffscreenTarget {
  public:
-  OffscreenTarget(gpu::Context& ctx, VkExtent2D extent);
+  OffscreenTarget(gpu::Context& ctx, VkExtent2D extent, VkFormat colorFormat = kOffscreenColorFormat);
 
   VkExtent2D extent() const { return color_.extent(); }
   VkFormat colorFormat() const { return color_.format(); }

@@ -70,8 +70,8 @@ int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::F
     }
     const gpu::Image& d = depth[slot.index];
     record(slot, sc.extent(), static_cast<float>(clock.elapsedMs() * 1e-3), [&] {
-      render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), d.handle(),
-                             d.view(), sc.extent(), kBackground);
+      render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), sc.format(),
+                             d.handle(), d.view(), sc.extent(), kBackground);
     });
     vkCmdEndRendering(slot.cmd);
     if (overlay) overlay(slot.cmd, sc.view(imageIndex), sc.extent(), sc.recreateCount());

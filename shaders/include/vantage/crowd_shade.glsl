@@ -1,8 +1,9 @@
 // Crowd shading: directional light with hemisphere ambient, vertex base colour times tint
-// (linear; the sRGB target encodes). Two-sided, as mesh.frag. With VANTAGE_CROWD_SHADOWS defined
+// (lit in linear colour, written as vantage/srgb.glsl says). Two-sided, as mesh.frag. With VANTAGE_CROWD_SHADOWS defined
 // (crowd_shadowed.frag) the sun is shadowed by the shadow map at binding 10.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
+#include "vantage/srgb.glsl"
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 #ifdef VANTAGE_CROWD_SHADOWS
@@ -23,5 +24,5 @@ void main() {
   if (diffuse > 0.0) diffuse *= sunLight(shadowMap, inWorldPos, n, frame.lightViewProj, frame.shadow);
 #endif
   const vec3 ambient = mix(frame.ambientColor.rgb, frame.skyColor.rgb, 0.5 + 0.5 * n.y);
-  outColor = vec4(inColor * (ambient + frame.lightColor.rgb * frame.lightColor.w * diffuse), 1.0);
+  outColor = vec4(targetColor(inColor * (ambient + frame.lightColor.rgb * frame.lightColor.w * diffuse)), 1.0);
 }

@@ -11,10 +11,15 @@ vec3 shadowCoord(vec3 worldPos, vec3 normal, mat4 lightViewProj, vec4 shadow) {
   return vec3(ndc.xy * 0.5 + 0.5, ndc.z - shadow.y);
 }
 
-// How much sunlight reaches the point at shadow-map coordinate `coord` (1: all).
-float sunLightAt(sampler2DShadow shadowMap, vec3 coord, vec4 shadow) {
+// How much of the sun the shadow map lets through at coordinate `coord` (1: all, 0: none).
+float sunVisibility(sampler2DShadow shadowMap, vec3 coord, vec4 shadow) {
   if (shadow.x == 0.0 || coord.z >= 1.0) return 1.0;
-  return mix(1.0, texture(shadowMap, coord), shadow.x);
+  return texture(shadowMap, coord);
+}
+
+// How much sunlight reaches the point (1: all; 1 - strength in full shadow).
+float sunLightAt(sampler2DShadow shadowMap, vec3 coord, vec4 shadow) {
+  return mix(1.0, sunVisibility(shadowMap, coord, shadow), shadow.x);
 }
 
 float sunLight(sampler2DShadow shadowMap, vec3 worldPos, vec3 normal, mat4 lightViewProj, vec4 shadow) {
