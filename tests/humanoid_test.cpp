@@ -172,13 +172,14 @@ TEST_P(HumanoidTest, EveryLodHasUnitNormalsNormalisedWeightsAndClosedParts) {
 INSTANTIATE_TEST_SUITE_P(Variants, HumanoidTest, ::testing::ValuesIn(variants()),
                          [](const auto& test) { return std::string(test.param.name); });
 
-TEST(Humanoid, DefaultIsInTheTriangleBudgetWithQuarterLodAndStickFigure) {
+TEST(Humanoid, DefaultIsInTheTriangleBudgetWithCoarseMiddleLodAndStickFigure) {
   hm::HumanoidStats stats;
   auto model = hm::build({}, &stats);
   ASSERT_TRUE(model.ok());
   EXPECT_GE(stats.triangles[0], 2000u);
   EXPECT_LE(stats.triangles[0], 4000u);
-  EXPECT_NEAR(double(stats.triangles[1]), stats.triangles[0] / 4.0, stats.triangles[0] / 16.0);
+  // The middle level: about 8 % of the full mesh (the simplifier's error bound may stop it early).
+  EXPECT_NEAR(double(stats.triangles[1]), stats.triangles[0] * 0.08, stats.triangles[0] * 0.03);
   EXPECT_GE(stats.triangles[2], 20u);  // the far level: a few triangles per body segment
   EXPECT_LE(stats.triangles[2], 64u);
 }

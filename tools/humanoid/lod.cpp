@@ -68,8 +68,8 @@ void addCrossedQuads(Region& r, const glm::vec3& a, const glm::vec3& b, float wi
   }
 }
 
-// The far level: 4 triangles per body segment, about 50 in all (the simplified mesh of the same
-// size keeps about 240), bound rigidly to the segment's joint.
+// The far level: 4 triangles per body segment, about 50 in all, bound rigidly to the segment's
+// joint.
 Body stickFigure(const Skeleton& sk) {
   const auto& at = sk.position;
   const float m = sk.scale;
@@ -96,12 +96,12 @@ Body stickFigure(const Skeleton& sk) {
 }  // namespace
 
 std::array<Body, kLodCount> buildLods(Body body, const Skeleton& skeleton) {
-  // LOD1: meshoptimizer at a quarter of the triangles; LOD2: the stick figure.
+  // LOD1: meshoptimizer at 8 % of the triangles (drawn 60-135 pixels tall); LOD2: the stick figure.
   std::array<Body, kLodCount> lods;
   for (Region& r : body) optimise(r);
   lods[0] = std::move(body);
   for (int region = 0; region < kRegionCount; ++region)
-    lods[1][region] = simplified(lods[0][region], 0.25f, 0.05f);
+    lods[1][region] = simplified(lods[0][region], 0.08f, 0.1f);
   lods[2] = stickFigure(skeleton);
   // Keep the far level inside the full body's height: no quad corner below the floor or above
   // the head (the bound and the floor contact stay those of LOD0).
