@@ -1,7 +1,8 @@
 #version 460
 // Per instance: conservative frustum cull of the archetype's bound, LOD choice with hysteresis,
-// path mapping (global camera -> local camera, kept while culled), the view-space stencil, and
-// compaction into per-(archetype, LOD) draw lists. Mirrors crowd/reference.cpp and
+// path mapping (global camera -> local camera, kept while culled), the view-space stencil (far
+// characters: the nearest key pose and their impostor quad), and compaction into
+// per-(archetype, LOD) draw lists. Mirrors crowd/reference.cpp and
 // viewspace/stencil.cpp; tests compare the two.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
@@ -22,10 +23,14 @@ layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList
 layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 12) readonly buffer BucketInfo { CrowdBucketGpu bucketInfo[]; };
 layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slots[]; };
+layout(std430, set = 0, binding = 14) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
+layout(std430, set = 0, binding = 15) readonly buffer Rows { ImpostorRowGpu rows[]; };
+layout(std430, set = 0, binding = 16) writeonly buffer Quads { ImpostorQuadGpu quads[]; };
 
 layout(push_constant) uniform Push { CrowdCullPush push; };
 
 #include "vantage/crowd_map.glsl"
+#include "vantage/srgb.glsl"
 #include "vantage/stencil.glsl"
 
 void main() {
@@ -65,7 +70,17 @@ void main() {
 
   const bool impostor = lod == frame.options.x;
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
-    stencils[slot].header = uvec4(0u, index, nearestKeyPose(arch, cam), 0u);
+    const uint pose = nearestKeyPose(arch, cam);
+    stencils[slot].header = uvec4(0u, index, pose, 0u);
+    // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
+    const uint row = impostors[info.x].rows.x + pose;
+    const ImpostorRowGpu tile = rows[row];
+    const float scale = instances[index].shape.x;
+    ImpostorQuadGpu q;
+    q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
+    q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
+    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instances[index].tint.rgb), 1.0)), 0u, 0u);
+    quads[slot] = q;
   } else {
     StencilGpu s;
     computeStencil(arch, cam, s);

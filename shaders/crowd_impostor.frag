@@ -6,7 +6,7 @@
 #include "vantage/gpu_types.h"
 #include "vantage/srgb.glsl"
 
-layout(set = 0, binding = 8) uniform sampler2D atlas;
+layout(set = 0, binding = 3) uniform sampler2D atlas;
 
 layout(location = 0) in vec2 inUv;
 layout(location = 1) in vec3 inTint;

@@ -260,6 +260,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   stencils_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::StencilGpu),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+  impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu), kStorage,
+                          MemoryDomain::kDevice);
   palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
@@ -299,7 +301,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   compute(cull_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
+           {15, kSsbo, kCs}, {16, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
@@ -353,9 +356,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
 
   impostor_.device = dev;
   impostor_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs},
-            {5, kSsbo, kVs}, {6, kSsbo, kVs}, {7, kSsbo, kVs},
-            {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kVs | kFs}, {9, kSsbo, kVs}});
+      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSampler, kVs | kFs}});
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -416,9 +417,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     *impostor = VK_NULL_HANDLE;
     if (!atlas_) return;
     *impostor = allocate(impostor_.setLayout);
-    gpu::DescriptorWriter{*impostor}.ubo(frame).ssbo(instances_).ssbo(drawList_).ssbo(stencils_)
-        .ssbo(keyViews_).ssbo(stations_).ssbo(archetypes_).ssbo(impostorInfo_)
-        .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorRows_).write(dev);
+    gpu::DescriptorWriter{*impostor}.ubo(frame).ssbo(drawList_).ssbo(impostorQuads_)
+        .sampled(atlasSampler_, atlas_->image.view()).write(dev);
   };
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -433,7 +433,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     const Buffer& frame = frames_.back();
     gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(waveSamples_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
-        .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).write(dev);
+        .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
+        .ssbo(impostorRows_).ssbo(impostorQuads_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
@@ -655,7 +656,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &waveSamples_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
+                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_, &impostorQuads_,
                           &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;

@@ -273,6 +273,15 @@ struct ImpostorRowGpu {
 };
 VANTAGE_CHECK_LAYOUT(ImpostorRowGpu, 32);
 
+// One visible far character's quad, written by culling at its visible slot (the vertex shader
+// of each pass only turns it towards its camera: on lavapipe the vertex stage is one thread).
+struct ImpostorQuadGpu {
+  vec4 center;  // xyz world centre of the pose's frame, w heading (the character's +Z around +Y)
+  vec4 size;    // x width, y height (world)
+  uvec4 tile;   // x atlas row (the key pose), y the tint as packed RGBA8, sRGB-encoded like the atlas
+};
+VANTAGE_CHECK_LAYOUT(ImpostorQuadGpu, 48);
+
 // One bind-pose vertex of an archetype LOD mesh (vertex pulling).
 struct CrowdVertexGpu {
   vec4 position;  // xyz
