@@ -104,6 +104,12 @@ PY
     [ -f "$work/frames/frame_0000.png" ] && [ -f "$work/frames/frame_0002.png" ] || fail "frames missing"
     python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["frame_ms"])==3 and len(d["visible"])==3 and set(d["lod_histogram"])=={"0","1","2"}' \
       "$work/frames/stats.json" || fail "stats.json is wrong" ;;
+  scene_one_png)
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    expect 0 'wrote' "" -- render "$scene" --frames 1 --size 96x64 --out "$work/one.png"
+    [ -f "$work/one.png" ] && head -c 8 "$work/one.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "not a PNG file"
+    expect 2 '' "" -- render "$scene" --frames 3 --size 96x64 --out "$work/three.png"
+    grep -q 'holds one frame' "$err" || fail "no message about the single-frame name" ;;
   scene_mp4)
     scene=$(dirname "$assets")/mexican_wave/scene.json
     expect 0 'wrote' "" -- render "$scene" --frames 6 --size 128x72 --out "$work/wave.mp4"

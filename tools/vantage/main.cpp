@@ -16,7 +16,7 @@ const char kUsage[] =
     "  render INPUT --out OUT.png [--clip NAME|INDEX] [--time T] [--size WxH]\n"
     "         render a glTF character posed at a clip time to a PNG (headless); INPUT may be a\n"
     "         view space (--camera X,Y,Z [--look-at X,Y,Z]: the pose that camera gets)\n"
-    "  render SCENE.json --out wave.mp4|frame_%04d.png|DIR [--frames N] [--size WxH]\n"
+    "  render SCENE.json --out wave.mp4|frame_%04d.png|DIR|one.png [--frames N] [--size WxH]\n"
     "         render a crowd scene along its camera path (MP4 through ffmpeg), stats JSON beside\n"
     "  validate FILE        check a glTF file; prints a summary, exit 1 on errors\n"
     "  view INPUT|VIEWSPACE.json|SCENE.json [--clip NAME|INDEX] [--size WxH]\n"

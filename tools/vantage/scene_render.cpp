@@ -21,15 +21,24 @@
 namespace vantage::cli {
 namespace {
 
-// Where frames go: numbered PNGs (a printf pattern, or frame_%04d.png in a folder) or one MP4.
+// Where frames go: numbered PNGs (a printf pattern, or frame_%04d.png in a folder), one PNG
+// (a single frame), or one MP4.
 class FrameSink {
  public:
+  // A name ending in .png without a pattern holds one frame.
+  static bool singlePng(const std::string& out) {
+    return out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0 && out.find('%') == std::string::npos;
+  }
+
   static Result<std::unique_ptr<FrameSink>> open(const std::string& out, std::uint32_t w,
                                                  std::uint32_t h, float fps) {
     std::unique_ptr<FrameSink> s(new FrameSink);
     s->width_ = w;
     s->height_ = h;
-    if (out.size() > 4 && out.compare(out.size() - 4, 4, ".mp4") == 0) {
+    if (singlePng(out)) {
+      s->pattern_ = out;  // no conversion in it: written as it is
+      s->statsPath_ = out + ".stats.json";
+    } else if (out.size() > 4 && out.compare(out.size() - 4, 4, ".mp4") == 0) {
       // Raw RGBA on ffmpeg's stdin; yuv420p so every player can show it.
       const std::string cmd = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
                               std::to_string(w) + "x" + std::to_string(h) + " -r " +
@@ -109,6 +118,9 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   }
   if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st)
     return std::fprintf(stderr, "error: %s: %s\n", input.c_str(), st.error().message.c_str()), kExitBadInput;
+  if (FrameSink::singlePng(out) && frames != 1)
+    return std::fprintf(stderr, "vantage render: --out %s holds one frame; %u frames need a numbered "
+                        "pattern (frame_%%04d.png), a folder or an .mp4\n", out.c_str(), frames), kExitUsage;
   auto sink = FrameSink::open(out, extent.width, extent.height, scene.fps);
   if (!sink) return std::fprintf(stderr, "error: %s\n", sink.error().message.c_str()), kExitBadInput;
 
