@@ -576,16 +576,18 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 
 void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
                                   VkDescriptorSet meshSet, VkPipeline impostor,
-                                  VkDescriptorSet impostorSet) {
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, meshLayout, 0, 1, &meshSet, 0, nullptr);
-  vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-  // One record per non-empty (archetype, LOD): lavapipe replays records on the CPU, so few and
-  // large ones.
-  vkCmdDrawIndexedIndirectCount(cb, draws_.handle(), 0, counters_.handle(),
-                                offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
-                                sizeof(gpu::DrawCommandGpu));
-  if (atlas_) {  // far characters: one quad each, counted in drawCount.y
+                                  VkDescriptorSet impostorSet, CrowdParts parts) {
+  if (parts.meshes) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, meshLayout, 0, 1, &meshSet, 0, nullptr);
+    vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+    // One record per non-empty (archetype, LOD): lavapipe replays records on the CPU, so few and
+    // large ones.
+    vkCmdDrawIndexedIndirectCount(cb, draws_.handle(), 0, counters_.handle(),
+                                  offsetof(gpu::CrowdCountersGpu, drawCount), bucketCount_,
+                                  sizeof(gpu::DrawCommandGpu));
+  }
+  if (atlas_ && parts.impostors) {  // far characters: one quad each, counted in drawCount.y
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostor_.layout, 0, 1, &impostorSet,
                             0, nullptr);
@@ -596,14 +598,14 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
   }
 }
 
-void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned) {
+void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned, CrowdParts parts) {
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)  // vertices are skinned already
     recordRecords(cb, drawSkinned_.pipeline, drawSkinned_.layout, s.drawSkinned, impostor_.pipeline,
-                  s.impostor);
+                  s.impostor, parts);
   else
     recordRecords(cb, skinned ? draw_.pipeline : passThrough_, draw_.layout, s.draw,
-                  impostor_.pipeline, s.impostor);
+                  impostor_.pipeline, s.impostor, parts);
   if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
     stamp(cb, timestamps_, 5 * slot + 4);
     timestampsOpen_[slot] = false;
@@ -611,14 +613,14 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skin
   }
 }
 
-void CrowdRenderer::recordShadow(VkCommandBuffer cb, std::uint32_t slot) {
+void CrowdRenderer::recordShadow(VkCommandBuffer cb, std::uint32_t slot, CrowdParts parts) {
   assert(shadows());
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)
     recordRecords(cb, shadowSkinned_, drawSkinned_.layout, s.shadowSkinned, shadowImpostor_,
-                  s.shadowImpostor);
+                  s.shadowImpostor, parts);
   else
-    recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, s.shadowImpostor);
+    recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, s.shadowImpostor, parts);
 }
 
 bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {

@@ -70,6 +70,11 @@ struct CrowdFrameSettings {
   bool lodColors = false;
 };
 
+// Which of the crowd's draws a pass records (all by default).
+struct CrowdParts {
+  bool meshes = true, impostors = true;
+};
+
 class CrowdRenderer {
  public:
   // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange,
@@ -101,11 +106,12 @@ class CrowdRenderer {
   // `skinned` false draws the same records with a pass-through vertex shader: the raster
   // ceiling that `vantage bench` compares against (with compute skinning the draw already is
   // pass-through).
-  void recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned = true);
+  // `parts` leaves meshes or impostors out (benchmarks measure what each costs).
+  void recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skinned = true, CrowdParts parts = {});
   // Records the same records into the shadow map (inside depth-only dynamic rendering with
   // kDepthFormat), seen from the light: the skinned poses of the colour pass, impostors facing
   // the light and cut out by their alpha. After recordCompute; needs shadow maps.
-  void recordShadow(VkCommandBuffer cb, std::uint32_t slot);
+  void recordShadow(VkCommandBuffer cb, std::uint32_t slot, CrowdParts parts = {});
   bool shadows() const { return !options_.shadowMaps.empty(); }
 
   // What the last frame computed, for tests and tools (submits copies and waits).
@@ -191,7 +197,8 @@ class CrowdRenderer {
   };
   std::vector<Sets> sets_;
   void recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
-                     VkDescriptorSet meshSet, VkPipeline impostor, VkDescriptorSet impostorSet);
+                     VkDescriptorSet meshSet, VkPipeline impostor, VkDescriptorSet impostorSet,
+                     CrowdParts parts);
 };
 
 }  // namespace vantage::render

@@ -42,6 +42,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
                                                        shadowSampler_);
   fitShadow(crowd);
   drawShadows_.assign(framesInFlight, false);
+  layers_.resize(framesInFlight);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -87,6 +88,7 @@ void SceneRenderer::fitShadow(const Crowd& crowd) {
 void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
                            const SceneFrameSettings& frame) {
   drawShadows_[slot] = options_.lighting.shadows && frame.shadows;
+  layers_[slot] = frame.layers;
   CrowdFrameSettings settings;
   settings.lod = options_.lod;
   settings.lighting = options_.lighting;
@@ -136,7 +138,7 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
     const VkRect2D scissor{{0, 0}, map.extent()};
     vkCmdSetViewport(cb, 0, 1, &viewport);
     vkCmdSetScissor(cb, 0, 1, &scissor);
-    crowd_->recordShadow(cb, slot);
+    crowd_->recordShadow(cb, slot, layers_[slot].shadowCasters);
   }
   vkCmdEndRendering(cb);
   // Depth writes finish before the colour pass samples the map.
@@ -148,9 +150,10 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
 }
 
 void SceneRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
-  environment_->recordSky(cb, slot);
-  crowd_->recordDraw(cb, slot);
-  environment_->recordScenery(cb, slot);
+  const SceneLayers& layers = layers_[slot];
+  if (layers.sky) environment_->recordSky(cb, slot);
+  crowd_->recordDraw(cb, slot, true, layers.crowd);
+  if (layers.scenery) environment_->recordScenery(cb, slot);
 }
 
 }  // namespace vantage::render

@@ -31,11 +31,20 @@ struct SceneRenderOptions {
   LodThresholds lod;
 };
 
+// What a frame draws, all of it by default: `vantage bench --layers` leaves one part out at a
+// time to measure what it costs (lavapipe's timestamps cannot say: its barriers drain the whole
+// pipeline, so a pass's stamps include waiting for earlier work).
+struct SceneLayers {
+  bool sky = true, scenery = true;
+  CrowdParts crowd, shadowCasters;
+};
+
 // Per-frame choices of an interactive viewer (render/crowd_renderer.h CrowdFrameSettings).
 struct SceneFrameSettings {
   std::optional<StencilOptions> stencil;  // every archetype's r and weighting mode
   bool lodColors = false;
   bool shadows = true;  // false: the shadow map is cleared, not drawn (when built with shadows)
+  SceneLayers layers;
 };
 
 class SceneRenderer {
@@ -67,6 +76,7 @@ class SceneRenderer {
   SceneRenderOptions options_;
   CrowdShadow shadow_;
   std::vector<bool> drawShadows_;  // per slot: this frame draws the shadow map
+  std::vector<SceneLayers> layers_;  // per slot: what this frame draws
   std::vector<gpu::Image> shadowMaps_;  // per frame in flight (1x1 without shadows)
   VkSampler shadowSampler_ = VK_NULL_HANDLE;
   std::unique_ptr<CrowdRenderer> crowd_;

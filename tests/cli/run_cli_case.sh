@@ -123,6 +123,22 @@ PY
     { printf '{"format": "vantage-scene", "version": 1, "archetypes": [{"name": "a", "viewSpace": "nope.json"}], '
       printf '"crowd": {}, "camera": {"keys": []}}'; } >"$work/scene.json"
     expect 1 'archetypes\[0\]\.viewSpace' "$work/scene.json" -- render "$work/scene.json" --out "$work/x.mp4" ;;
+  bench_layers)
+    # Each part of the wave scene's frame left out in turn, under the validation layers.
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    expect 0 '' "" -- bench "$scene" --characters 300 --frames 6 -bw 0 --size 160x90 --no-naive --layers \
+      --json "$work/layers.json" --validation
+    python3 - "$work/layers.json" <<'PY' || fail "bench JSON lacks the layer figures"
+import json, sys
+r = json.load(open(sys.argv[1]))["results"][0]
+parts = {"sky", "scenery", "meshes", "impostors", "mesh_shadows", "impostor_shadows"}
+assert set(r["layer_frames_ms"]) == parts | {"all"}, r["layer_frames_ms"]
+assert all(ms > 0 for ms in r["layer_frames_ms"].values())
+assert set(r["layer_cost_ms"]) == parts
+for p in parts:
+    assert abs(r["layer_cost_ms"][p] - (r["layer_frames_ms"]["all"] - r["layer_frames_ms"][p])) < 1e-9
+PY
+    ;;
   bench_bad_count) expect 2 '' "" -- bench x.json --characters 0 ;;
   bench_more_than_seats)
     scene=$(dirname "$assets")/mexican_wave/scene.json

@@ -41,6 +41,7 @@ struct BenchOptions {
   bool frameTimes = false;        // -bt
   bool naive = true;
   bool shadows = true;            // --no-shadows: without the sun's shadow pass
+  bool layers = false;            // --layers: what each part of the frame costs
 };
 
 struct BenchResult {
@@ -52,6 +53,8 @@ struct BenchResult {
   std::uint64_t triangles = 0;
   double memoryMb = 0, naiveMs = 0, ceilingMs = 0, blendGBps = 0, copyGBps = 0;
   double otherSkinningMs = 0;  // median frame with the other skinning mode, same scene
+  // --layers: median frame with each part left out ("all": nothing left out), same run.
+  std::vector<std::pair<std::string, double>> layerFrameMs;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -100,6 +103,7 @@ Result<BenchOptions> parseOptions(const Args& args) {
   o.frameTimes = args.has("-bt");
   o.naive = !args.has("--no-naive");
   o.shadows = !args.has("--no-shadows");
+  o.layers = args.has("--layers");
   return o;
 }
 
@@ -169,11 +173,12 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   float t = 0.0f;
   std::vector<render::CrowdRenderer::PassTimes> passes;
   bool copyPixels = false;
+  render::SceneFrameSettings frameSettings;
   auto crowdFrame = [&](gpu::FrameSlot& slot, std::uint32_t) {
     render::CrowdRenderer::PassTimes p;
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
     const GlobalCamera cam = scene.camera(t);
-    sceneRenderer.update(slot.index, cam, extent);
+    sceneRenderer.update(slot.index, cam, extent, frameSettings);
     t += 1.0f / 30.0f;
     sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
@@ -206,6 +211,35 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
     VANTAGE_WARN("%u characters: compute skinning output full (%u of %u vertices wanted): some "
                  "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
   if (!full) return r;
+  if (o.layers) {
+    // What each part of the frame costs: the same frames with one part left out, in rounds
+    // interleaved with whole frames, so that the machine's drift falls on every variant alike.
+    std::vector<std::pair<std::string, render::SceneLayers>> variants(1, {"all", {}});
+    auto without = [&](const char* name, auto&& drop) {
+      render::SceneLayers l;
+      drop(l);
+      variants.emplace_back(name, l);
+    };
+    without("sky", [](render::SceneLayers& l) { l.sky = false; });
+    without("scenery", [](render::SceneLayers& l) { l.scenery = false; });
+    without("meshes", [](render::SceneLayers& l) { l.crowd.meshes = false; });
+    without("impostors", [](render::SceneLayers& l) { l.crowd.impostors = false; });
+    without("mesh_shadows", [](render::SceneLayers& l) { l.shadowCasters.meshes = false; });
+    without("impostor_shadows", [](render::SceneLayers& l) { l.shadowCasters.impostors = false; });
+    BenchOptions round = o;
+    round.runSeconds = 0.0;
+    const std::uint32_t perRound = std::max(6u, o.frames / 6);
+    std::vector<std::vector<double>> times(variants.size());
+    for (int k = 0; k < 6; ++k)
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        frameSettings.layers = variants[v].second;
+        const auto ms = runFrames(ring, round, crowdFrame, perRound, false);
+        times[v].insert(times[v].end(), ms.begin(), ms.end());
+      }
+    frameSettings.layers = {};
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      r.layerFrameMs.emplace_back(variants[v].first, percentile(times[v], 0.5));
+  }
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
   for (const auto& d : rb.impostorDraws) r.triangles += d.indexCount / 3;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
@@ -259,7 +293,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   auto args = parse(argc, argv, 2,
                     {"--characters", "--frames", "--size", "--json", "--csv", "--png", "--device",
                      "-bw", "-br", "-bf"},
-                    {"-b", "-bt", "--validation", "--no-naive", "--no-shadows"});
+                    {"-b", "-bt", "--validation", "--no-naive", "--no-shadows", "--layers"});
   if (!args) {
     std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", args.error().message.c_str());
     return kExitUsage;
@@ -377,6 +411,16 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["copy_gbps"] = r.copyGBps;
     j["blend_fraction_of_copy_bandwidth"] = r.copyGBps > 0 ? r.blendGBps / r.copyGBps : 0.0;
     if (options->frameTimes) j["frame_times_ms"] = r.frameMs;
+    if (!r.layerFrameMs.empty()) {
+      // Median frame without each part, and what the part costs (whole frame minus that).
+      nlohmann::json frames, costs;
+      for (const auto& [name, ms] : r.layerFrameMs) {
+        frames[name] = ms;
+        if (name != "all") costs[name] = r.layerFrameMs.front().second - ms;
+      }
+      j["layer_frames_ms"] = frames;
+      j["layer_cost_ms"] = costs;
+    }
     out["results"].push_back(j);
   }
   out["startup_ms"] = startupMs;
