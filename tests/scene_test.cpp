@@ -1,13 +1,17 @@
 // Scene files: the shipped Mexican-wave scene loads and lays out its crowd; bad scenes get an
-// error naming the file and the JSON path.
+// error naming the file and the JSON path. Which scenery triangles the crowd's shadow can reach.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "crowd/picking.h"
 #include "crowd/reference.h"
+#include "crowd/shadow_receivers.h"
+#include "crowd/stadium.h"
 #include "io/scene_json.h"
 #include "viewspace/evaluator.h"
 
@@ -226,6 +230,86 @@ TEST(Picking, PicksTheFrontCharacterTheRayHitsAndNothingBesideIt) {
   pixelRay(cam, 99.5f, 49.5f, 200.0f, 100.0f, &o, &d);
   EXPECT_NEAR(glm::dot(d, glm::normalize(cam.lookAt - cam.position)), 1.0f, 1e-4f);
   EXPECT_LT(glm::length(o - cam.position), cam.nearPlane * 1.5f);
+}
+
+// The sun's orthographic clip space around a sphere of the scene (as render/scene_renderer.cpp).
+glm::mat4 sunClip(const glm::vec3& direction, const glm::vec3& center, float radius) {
+  const glm::vec3 d = glm::normalize(direction);
+  const glm::mat4 view = glm::lookAt(center - d * (2.0f * radius), center, glm::vec3(0, 1, 0));
+  return glm::orthoRH_ZO(-radius, radius, -radius, radius, 0.0f, 4.0f * radius) * view;
+}
+
+// Whether the sun's ray from p (against `direction`) meets the sphere.
+bool rayToSunHits(const glm::vec3& p, const glm::vec3& direction, const BoundingSphere& s) {
+  const glm::vec3 toSun = -glm::normalize(direction), m = p - s.center;
+  const float b = glm::dot(m, toSun), c = glm::dot(m, m) - s.radius * s.radius;
+  return c <= 0.0f || (b <= 0.0f && b * b >= c);
+}
+
+TEST(ShadowReceivers, EveryShadowedCellAndFewOthersReceive) {
+  // A 20 x 20 m ground of 1 m cells, one caster 1 m up, the sun low from -x: the shadow falls +x.
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> indices;
+  for (int z = -10; z < 10; ++z)
+    for (int x = -10; x < 10; ++x) {
+      const auto base = std::uint32_t(positions.size());
+      for (const glm::vec2& c : {glm::vec2(x, z), glm::vec2(x + 1, z), glm::vec2(x + 1, z + 1), glm::vec2(x, z + 1)})
+        positions.push_back({c.x, 0.0f, c.y});
+      for (std::uint32_t k : {0u, 2u, 1u, 0u, 3u, 2u}) indices.push_back(base + k);
+    }
+  const BoundingSphere caster{{0.2f, 1.0f, 0.3f}, 0.5f};
+  const glm::vec3 sun = glm::normalize(glm::vec3(1.0f, -0.8f, 0.0f));
+  const glm::mat4 clip = sunClip(sun, glm::vec3(0.0f), 16.0f);
+  const std::vector<bool> receives = shadowReceivers(positions, indices, {&caster, 1}, clip, 8.0f / 1024.0f);
+  ASSERT_EQ(receives.size(), indices.size() / 3);
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < receives.size(); ++t) {
+    count += receives[t];
+    // Conservative: a triangle with a corner or its centre in the caster's shadow receives.
+    glm::vec3 centre(0.0f);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 p = positions[indices[3 * t + k]];
+      centre += p / 3.0f;
+      if (rayToSunHits(p, sun, caster)) {
+        EXPECT_TRUE(receives[t]) << t;
+      }
+    }
+    if (rayToSunHits(centre, sun, caster)) {
+      EXPECT_TRUE(receives[t]) << t;
+    }
+  }
+  // The shadow (about 1.3 m across, 1.2 m downwind) and a cell or two around it; nothing upwind.
+  EXPECT_GT(count, 0u);
+  EXPECT_LT(count, receives.size() / 20);
+  const auto cellTriangle = [](int x, int z) { return std::size_t(((z + 10) * 20 + (x + 10)) * 2); };
+  EXPECT_TRUE(receives[cellTriangle(1, 0)]);   // under the shadow's centre (1.45 m, 0.3 m)
+  EXPECT_FALSE(receives[cellTriangle(-3, 0)]);  // upwind
+  EXPECT_FALSE(receives[cellTriangle(1, 6)]);   // beside
+}
+
+TEST(ShadowReceivers, MostOfTheWavePitchIsOutOfReach) {
+  auto scene = loadScene(kWave + "/scene.json");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_TRUE(scene->hasStadium);
+  std::vector<BoundingSphere> casters;
+  for (const Instance& in : scene->crowd.instances)
+    casters.push_back(worldBound(scene->crowd.archetypes[in.archetype], in));
+  const Character& st = scene->stadium;
+  std::vector<glm::vec3> positions;
+  for (const Vertex& v : st.vertices) positions.push_back(v.position);
+  const glm::mat4 clip = sunClip(scene->lighting.direction, glm::vec3(0.0f), 80.0f);
+  // The stands' primitive, then the two pitch shades (crowd/stadium.cpp).
+  std::size_t stands = 0, standsIn = 0, pitch = 0, pitchIn = 0;
+  for (std::size_t p = 0; p < st.primitives.size(); ++p) {
+    const Primitive& prim = st.primitives[p];
+    const std::span<const std::uint32_t> tris(st.indices.data() + prim.firstIndex, prim.indexCount);
+    const std::vector<bool> receives = shadowReceivers(positions, tris, casters, clip, 8.0f / 1024.0f);
+    const auto in = std::size_t(std::count(receives.begin(), receives.end(), true));
+    (p == 0 ? stands : pitch) += receives.size();
+    (p == 0 ? standsIn : pitchIn) += in;
+  }
+  EXPECT_GT(standsIn, stands / 2) << standsIn << " of " << stands;  // the crowd sits on them
+  EXPECT_LT(pitchIn, pitch / 2) << pitchIn << " of " << pitch;       // only along the stands' edge
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "crowd/stadium.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -13,7 +14,9 @@ glm::vec3 onOval(float rx, float rz, float a, float y) { return {rx * std::sin(a
 }  // namespace
 
 // The oval (radii rx, rz) at y = 0 in mown stripes across its length, two shades of grass
-// alternating; each stripe in slices whose ends follow the oval. Two primitives, two materials.
+// alternating; each stripe in slices whose ends follow the oval, each slice in cells about 3 m
+// long (the crowd's shadow reaches only the cells near the stands: the others are drawn without
+// a shadow lookup, crowd/shadow_receivers.h). Two primitives, two materials.
 void addPitch(Character& c, float rx, float rz) {
   const std::uint32_t firstMaterial = std::uint32_t(c.materials.size());
   for (const glm::vec3 shade : {glm::vec3(0.05f, 0.14f, 0.035f), glm::vec3(0.065f, 0.17f, 0.045f)}) {
@@ -35,15 +38,22 @@ void addPitch(Character& c, float rx, float rz) {
       for (std::uint32_t j = 0; j < kSlices; ++j) {
         const float x0 = rx * (-1.0f + 2.0f * float(k * kSlices + j) / float(kStripes * kSlices));
         const float x1 = rx * (-1.0f + 2.0f * float(k * kSlices + j + 1) / float(kStripes * kSlices));
+        const float d0 = halfDepth(x0), d1 = halfDepth(x1);
+        const std::uint32_t cells = std::max(1u, std::uint32_t(std::ceil(2.0f * std::max(d0, d1) / 3.0f)));
         const std::uint32_t base = std::uint32_t(c.vertices.size());
-        for (const glm::vec3& corner : {glm::vec3(x0, 0.0f, -halfDepth(x0)), glm::vec3(x1, 0.0f, -halfDepth(x1)),
-                                   glm::vec3(x1, 0.0f, halfDepth(x1)), glm::vec3(x0, 0.0f, halfDepth(x0))}) {
-          Vertex v;
-          v.position = corner;
-          v.normal = glm::vec3(0, 1, 0);
-          c.vertices.push_back(v);
+        for (std::uint32_t i = 0; i <= cells; ++i) {  // pairs (x0, z), (x1, z) from -z to +z
+          const float f = -1.0f + 2.0f * float(i) / float(cells);
+          for (const glm::vec3& corner : {glm::vec3(x0, 0.0f, f * d0), glm::vec3(x1, 0.0f, f * d1)}) {
+            Vertex v;
+            v.position = corner;
+            v.normal = glm::vec3(0, 1, 0);
+            c.vertices.push_back(v);
+          }
         }
-        for (std::uint32_t i : {0u, 2u, 1u, 0u, 3u, 2u}) c.indices.push_back(base + i);  // ccw from above
+        for (std::uint32_t i = 0; i < cells; ++i) {
+          const std::uint32_t a = base + 2 * i;  // (x0, z_i); a + 1 = (x1, z_i); a + 2, a + 3 the next pair
+          for (std::uint32_t idx : {a, a + 3, a + 1, a, a + 2, a + 3}) c.indices.push_back(idx);  // ccw from above
+        }
       }
     }
     pitch.vertexCount = std::uint32_t(c.vertices.size()) - pitch.firstVertex;

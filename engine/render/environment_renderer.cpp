@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "anim/pose.h"
+#include "crowd/shadow_receivers.h"
 #include "gpu/check.h"
 #include "render/target.h"
 #include "vantage_shaders.h"
@@ -44,7 +45,9 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
         indices.push_back(scenery->indices[i]);  // absolute
     }
   }
-  indexCount_ = std::uint32_t(indices.size());
+  indexCount_ = shadowedIndexCount_ = std::uint32_t(indices.size());
+  for (const gpu::EnvironmentVertexGpu& v : verts) positions_.push_back(glm::vec3(v.position));
+  triangles_ = indices;
   if (verts.empty()) verts.resize(1);
   if (indices.empty()) indices.resize(1);
   vertices_ = gpu::uploadBuffer<gpu::EnvironmentVertexGpu>(ctx, verts, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -63,9 +66,11 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx.pipelineCache();
-  const FragmentConstants fragment(colorFormat);
+  const FragmentConstants fragment(colorFormat), unshadowed(colorFormat, true, false);
   desc.fragmentSpecialization = fragment.info();
   scenery_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  desc.fragmentSpecialization = unshadowed.info();
+  unshadowed_ = gpu::createGraphicsPipeline(dev, desc);
 
   const auto slots = std::uint32_t(shadowMaps.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
@@ -91,6 +96,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
 EnvironmentRenderer::~EnvironmentRenderer() {
   // The owner retires every frame that used these resources before destroying the renderer.
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  vkDestroyPipeline(ctx_.device(), unshadowed_, nullptr);
   scenery_.destroy();
 }
 
@@ -126,13 +132,32 @@ void EnvironmentRenderer::recordSky(VkCommandBuffer cb, std::uint32_t slot) {
   }
 }
 
+void EnvironmentRenderer::splitShadowReceivers(std::span<const BoundingSphere> casters,
+                                               const glm::mat4& lightViewProj, float margin) {
+  const std::vector<bool> receives = shadowReceivers(positions_, triangles_, casters, lightViewProj, margin);
+  std::vector<std::uint32_t> ordered;
+  ordered.reserve(triangles_.size());
+  for (bool pass : {true, false})
+    for (std::size_t t = 0; t < receives.size(); ++t)
+      if (receives[t] == pass) ordered.insert(ordered.end(), triangles_.begin() + 3 * t, triangles_.begin() + 3 * t + 3);
+  shadowedIndexCount_ = 3 * std::uint32_t(std::count(receives.begin(), receives.end(), true));
+  triangles_ = ordered;
+  if (!ordered.empty()) indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+}
+
 void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) {
   if (indexCount_ == 0) return;
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.layout, 0, 1, &sets_[slot], 0,
                           nullptr);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-  vkCmdDrawIndexed(cb, indexCount_, 1, 0, 0, 0);
+  if (shadowedIndexCount_ > 0) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
+    vkCmdDrawIndexed(cb, shadowedIndexCount_, 1, 0, 0, 0);
+  }
+  if (shadowedIndexCount_ < indexCount_) {  // out of every shadow's reach: no lookup
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, unshadowed_);
+    vkCmdDrawIndexed(cb, indexCount_ - shadowedIndexCount_, 1, shadowedIndexCount_, 0, 0);
+  }
 }
 
 }  // namespace vantage::render

@@ -37,6 +37,13 @@ class EnvironmentRenderer {
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
   std::uint32_t triangleCount() const { return indexCount_ / 3; }
+  // Triangles drawn with the shadow-map lookup (all until splitShadowReceivers).
+  std::uint32_t shadowedTriangleCount() const { return shadowedIndexCount_ / 3; }
+
+  // Draws the triangles no caster's shadow can reach (crowd/shadow_receivers.h) without the
+  // shadow lookup. Outside any frame's use of the renderer (it re-uploads the indices).
+  void splitShadowReceivers(std::span<const BoundingSphere> casters, const glm::mat4& lightViewProj,
+                            float margin);
 
   // The scenery's constants, and the sky for `camera` at `extent` (its gradient from `lighting`).
   void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, const GlobalCamera& camera,
@@ -50,11 +57,14 @@ class EnvironmentRenderer {
  private:
   gpu::Context& ctx_;
   VkFormat colorFormat_;  // the sky's clear colours are stored as it says
-  std::uint32_t indexCount_ = 0;
+  std::uint32_t indexCount_ = 0, shadowedIndexCount_ = 0;  // the shadowed ones first
+  std::vector<glm::vec3> positions_;    // world space, for splitShadowReceivers
+  std::vector<std::uint32_t> triangles_;  // LOD 0 indices as uploaded
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;
   std::vector<gpu::Buffer> frames_;
   gpu::PipelineSet scenery_;
+  VkPipeline unshadowed_ = VK_NULL_HANDLE;  // scenery_'s layout, no shadow lookup
   struct SkyBand {
     VkClearRect rect;
     VkClearColorValue color;

@@ -55,10 +55,13 @@ SceneRenderer::~SceneRenderer() {
 void SceneRenderer::fitShadow(const Crowd& crowd) {
   // The box around every character's conservative bound and the scenery.
   glm::vec3 lo = environment_->boundsMin(), hi = environment_->boundsMax();
+  std::vector<BoundingSphere> casters;
+  casters.reserve(crowd.instances.size());
   for (const Instance& in : crowd.instances) {
     const BoundingSphere s = worldBound(crowd.archetypes[in.archetype], in);
     lo = glm::min(lo, s.center - s.radius);
     hi = glm::max(hi, s.center + s.radius);
+    casters.push_back(s);
   }
   if (!(lo.x <= hi.x)) lo = hi = glm::vec3(0.0f);
   const glm::vec3 center = 0.5f * (lo + hi);
@@ -83,6 +86,10 @@ void SceneRenderer::fitShadow(const Crowd& crowd) {
   const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMaps_[0].extent().width);
   shadow_.depthBias = 0.05f / depthRange;     // 5 cm
   shadow_.normalOffset = 1.5f * texel;
+  // Scenery no character's shadow can reach skips the lookup; the margin holds the normal
+  // offset and the 2x2 filter (4 texels in clip units). Without shadows none looks up.
+  if (!options_.lighting.shadows) casters.clear();
+  environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(shadowMaps_[0].extent().width));
 }
 
 void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,

@@ -27,14 +27,18 @@ bool shadersEncodeSrgb(VkFormat colorFormat);
 glm::vec4 targetColor(VkFormat colorFormat, const glm::vec4& linear);
 
 // The fragment shaders' specialization constants: id 0 kEncodeSrgb (vantage/srgb.glsl, every
-// colour pass), id 1 kTextured (mesh.frag). info() points into the object.
+// colour pass), id 1 kTextured (mesh.frag), id 2 kShadowed (environment.frag). info() points into
+// the object.
 struct FragmentConstants {
   VkBool32 encodeSrgb = VK_FALSE;
   VkBool32 textured = VK_TRUE;
-  VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(VkBool32)}, {1, sizeof(VkBool32), sizeof(VkBool32)}};
-  VkSpecializationInfo spec{2, entries, 2 * sizeof(VkBool32), &encodeSrgb};
+  VkBool32 shadowed = VK_TRUE;
+  VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
+                                         {1, sizeof(VkBool32), sizeof(VkBool32)},
+                                         {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};
+  VkSpecializationInfo spec{3, entries, 3 * sizeof(VkBool32), &encodeSrgb};
 
-  explicit FragmentConstants(VkFormat colorFormat, bool withTextures = true);
+  explicit FragmentConstants(VkFormat colorFormat, bool withTextures = true, bool withShadows = true);
   FragmentConstants(const FragmentConstants&) = delete;
   FragmentConstants& operator=(const FragmentConstants&) = delete;
   const VkSpecializationInfo* info() const { return &spec; }
