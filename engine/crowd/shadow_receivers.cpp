@@ -19,7 +19,10 @@ class DepthGrid {
   // Every cell the box [lo, hi] touches takes `depth` if it is nearer.
   void cover(glm::vec2 lo, glm::vec2 hi, float depth) {
     for (int y = cell(lo.y); y <= cell(hi.y); ++y)
-      for (int x = cell(lo.x); x <= cell(hi.x); ++x) nearest_[y * kSize + x] = std::min(nearest_[y * kSize + x], depth);
+      for (int x = cell(lo.x); x <= cell(hi.x); ++x) {
+        float& nearest = nearest_[y * kSize + x];
+        nearest = std::min(nearest, depth);
+      }
   }
   // Whether some cell the box touches holds a caster nearer than `depth`.
   bool anyNearer(glm::vec2 lo, glm::vec2 hi, float depth) const {
@@ -35,12 +38,14 @@ class DepthGrid {
 
 }  // namespace
 
-std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                                  std::span<const BoundingSphere> casters, const glm::mat4& lightViewProj,
-                                  float margin) {
+std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions,
+                                  std::span<const std::uint32_t> indices,
+                                  std::span<const BoundingSphere> casters,
+                                  const glm::mat4& lightViewProj, float margin) {
   // A sphere of radius r spans r times each row's length in an affine (orthographic) projection.
   const glm::mat4 t = glm::transpose(lightViewProj);
-  const glm::vec3 scale(glm::length(glm::vec3(t[0])), glm::length(glm::vec3(t[1])), glm::length(glm::vec3(t[2])));
+  const glm::vec3 scale(glm::length(glm::vec3(t[0])), glm::length(glm::vec3(t[1])),
+                        glm::length(glm::vec3(t[2])));
   auto project = [&](const glm::vec3& p) { return glm::vec3(lightViewProj * glm::vec4(p, 1.0f)); };
   DepthGrid grid;
   for (const BoundingSphere& s : casters) {
@@ -63,8 +68,8 @@ std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions, std::spa
       hi = glm::max(hi, p);
     }
     // Not a triangle of these positions, or not finite: keep it shadowed.
-    if (!valid || !(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) && std::isfinite(hi.y) &&
-                    std::isfinite(hi.z))) {
+    if (!valid || !(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) &&
+                    std::isfinite(hi.y) && std::isfinite(hi.z))) {
       out[i] = true;
       continue;
     }

@@ -19,8 +19,9 @@ namespace vantage {
 // positions[indices[3t + k]]) may be shadowed when some caster's bound, seen from the sun,
 // overlaps the triangle grown by `margin` (clip-space units: the lookup's normal offset and
 // filter footprint) and lies nearer the sun than the triangle's farthest point.
-std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
-                                  std::span<const BoundingSphere> casters, const glm::mat4& lightViewProj,
-                                  float margin);
+std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions,
+                                  std::span<const std::uint32_t> indices,
+                                  std::span<const BoundingSphere> casters,
+                                  const glm::mat4& lightViewProj, float margin);
 
 }  // namespace vantage

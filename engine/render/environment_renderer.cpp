@@ -139,10 +139,12 @@ void EnvironmentRenderer::splitShadowReceivers(std::span<const BoundingSphere> c
   ordered.reserve(triangles_.size());
   for (bool pass : {true, false})
     for (std::size_t t = 0; t < receives.size(); ++t)
-      if (receives[t] == pass) ordered.insert(ordered.end(), triangles_.begin() + 3 * t, triangles_.begin() + 3 * t + 3);
+      if (receives[t] == pass)
+        ordered.insert(ordered.end(), triangles_.begin() + 3 * t, triangles_.begin() + 3 * t + 3);
   shadowedIndexCount_ = 3 * std::uint32_t(std::count(receives.begin(), receives.end(), true));
   triangles_ = ordered;
-  if (!ordered.empty()) indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  if (!ordered.empty())
+    indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 }
 
 void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) {

@@ -37,9 +37,6 @@ class EnvironmentRenderer {
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
   std::uint32_t triangleCount() const { return indexCount_ / 3; }
-  // Triangles drawn with the shadow-map lookup (all until splitShadowReceivers).
-  std::uint32_t shadowedTriangleCount() const { return shadowedIndexCount_ / 3; }
-
   // Draws the triangles no caster's shadow can reach (crowd/shadow_receivers.h) without the
   // shadow lookup. Outside any frame's use of the renderer (it re-uploads the indices).
   void splitShadowReceivers(std::span<const BoundingSphere> casters, const glm::mat4& lightViewProj,

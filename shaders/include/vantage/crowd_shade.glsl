@@ -1,6 +1,7 @@
-// Crowd shading: directional light with hemisphere ambient, vertex base colour times tint
-// (lit in linear colour, written as vantage/srgb.glsl says). Two-sided, as mesh.frag. With VANTAGE_CROWD_SHADOWS defined
-// (crowd_shadowed.frag) the sun is shadowed by the shadow map at binding 10.
+// Crowd shading: directional light with hemisphere ambient, vertex base colour times tint (lit
+// in linear colour, written as vantage/srgb.glsl says). Two-sided, as mesh.frag. With
+// VANTAGE_CROWD_SHADOWS defined (crowd_shadowed.frag) the sun is shadowed by the shadow map at
+// binding 10.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 #include "vantage/srgb.glsl"
