@@ -15,6 +15,7 @@
 #include "gpu_fixture.h"
 #include "io/viewspace_json.h"
 #include "render/crowd_renderer.h"
+#include "render/impostor_atlas.h"
 #include "render/target.h"
 #include "viewspace/evaluator.h"
 
@@ -270,6 +271,57 @@ TEST_F(GpuCrowd, CulledCharactersKeepTheirLocalCamera) {
   EXPECT_EQ(second.states[1].info.y, VANTAGE_NONE);
   EXPECT_EQ(second.states[1].directionDistance, first.states[1].directionDistance);  // kept
   EXPECT_NE(second.states[0].directionDistance, first.states[0].directionDistance);  // followed
+}
+
+// Far characters: the key pose culling chose for each impostor is the CPU reference's
+// (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
+// character's placement.
+TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
+  const Crowd crowd = randomCrowd(4000, 23);
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  ASSERT_NE(renderer.impostorAtlas(), nullptr);
+  const render::ImpostorAtlas& atlas = *renderer.impostorAtlas();
+  render::CrowdFrameSettings settings;
+  settings.cull = false;  // every character evaluated; at 160x120 nearly all are impostors
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> pos(-80.0f, 80.0f), h(2.0f, 30.0f), t(0.0f, 3.0f);
+  std::uint32_t impostors = 0, poseMismatches = 0;
+  float worstCenter = 0.0f, worstHeading = 0.0f, worstSize = 0.0f;
+  for (int f = 0; f < 3; ++f) {
+    GlobalCamera cam;
+    cam.position = {pos(rng), h(rng), pos(rng)};
+    cam.lookAt = {pos(rng) * 0.3f, 1.0f, pos(rng) * 0.3f};
+    cam.time = t(rng);
+    const auto rb = frame(renderer, cam, settings);
+    ASSERT_EQ(rb.impostorQuads.size(), rb.stencils.size());
+    for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+      if (rb.slots[slot].info.y % VANTAGE_MAX_LODS != 2) continue;
+      ++impostors;
+      const std::uint32_t index = rb.stencils[slot].header.y;
+      const Instance& in = crowd.instances[index];
+      // The local camera the GPU mapped (held to the CPU mapping by the test above).
+      const gpu::InstanceStateGpu& st = rb.states[index];
+      const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance), st.directionDistance.w,
+                             st.lookAtTime.w};
+      const std::uint32_t pose = rb.stencils[slot].header.z;
+      poseMismatches += pose != nearestKeyPose(*crowd.archetypes[in.archetype].viewSpace, local);
+      const std::uint32_t row = atlas.archetypes[in.archetype].rows.x + pose;
+      const gpu::ImpostorQuadGpu& q = rb.impostorQuads[slot];
+      EXPECT_EQ(q.tile.x, row);
+      const gpu::ImpostorRowGpu& tile = atlas.rows[row];
+      const glm::vec3 center = glm::vec3(placementMatrix(in) * glm::vec4(glm::vec3(tile.frame), 1.0f));
+      worstCenter = std::max(worstCenter, glm::length(glm::vec3(q.center) - center));
+      const float turn = std::remainder(q.center.w - in.yaw, 6.2831853f);
+      worstHeading = std::max(worstHeading, std::abs(turn));
+      worstSize = std::max({worstSize, std::abs(q.size.x - tile.frame.w * in.scale),
+                            std::abs(q.size.y - tile.size.x * in.scale)});
+    }
+  }
+  EXPECT_GT(impostors, 6000u);
+  EXPECT_LE(poseMismatches, impostors / 1000) << poseMismatches << " of " << impostors;  // near-ties only
+  EXPECT_LT(worstCenter, 1e-3f);
+  EXPECT_LT(worstHeading, 1e-4f);
+  EXPECT_LT(worstSize, 1e-5f);
 }
 
 // The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen

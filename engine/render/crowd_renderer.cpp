@@ -260,8 +260,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   stencils_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::StencilGpu),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
-  impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu), kStorage,
-                          MemoryDomain::kDevice);
+  impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu),
+                          kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
@@ -739,6 +739,10 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
   }
   r.slots.resize(visible);
   if (visible) copy(slots_, r.slots.size() * sizeof(gpu::CrowdSlotGpu), r.slots.data());
+  if (atlas_ && visible) {
+    r.impostorQuads.resize(visible);
+    copy(impostorQuads_, r.impostorQuads.size() * sizeof(gpu::ImpostorQuadGpu), r.impostorQuads.data());
+  }
   r.skinned.resize(std::min(r.counters.visible.y, skinnedCapacity_));
   if (!r.skinned.empty())
     copy(skinned_, r.skinned.size() * sizeof(gpu::CrowdSkinnedGpu), r.skinned.data());

@@ -113,6 +113,8 @@ class CrowdRenderer {
   // the light and cut out by their alpha. After recordCompute; needs shadow maps.
   void recordShadow(VkCommandBuffer cb, std::uint32_t slot, CrowdParts parts = {});
   bool shadows() const { return !options_.shadowMaps.empty(); }
+  // The far level's atlas (null without impostors).
+  const struct ImpostorAtlas* impostorAtlas() const { return atlas_.get(); }
 
   // What the last frame computed, for tests and tools (submits copies and waits).
   struct Readback {
@@ -124,6 +126,7 @@ class CrowdRenderer {
     std::vector<gpu::DrawCommandGpu> impostorDraws;  // impostor records (drawCount.y)
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
+    std::vector<gpu::ImpostorQuadGpu> impostorQuads;  // per visible slot (impostor slots only)
   };
   Readback readBack();
 

@@ -176,6 +176,14 @@ Status checkStencilOptions(const ViewSpace& vs, const StencilOptions& options) {
   return Ok{};
 }
 
+std::uint32_t nearestKeyPose(const ViewSpace& vs, const ViewCamera& camera) {
+  const BlendStencil s = computeStencil(vs, camera, StencilOptions{1, WeightingMode::kContinuous});
+  const StencilEntry& e = s.entries[0];
+  const KeyView& k = vs.keyViews()[e.view];
+  const std::uint32_t station = e.beta > 0.5f && e.station + 1 < k.stationCount ? e.station + 1 : e.station;
+  return vs.stations()[k.firstStation + station].pose;
+}
+
 BlendStencil computeStencil(const ViewSpace& vs, const ViewCamera& camera,
                             const StencilOptions& options) {
   assert(options.r >= 1 && options.r <= kMaxStencilKeys);

@@ -70,6 +70,11 @@ struct BlendStencil {
 BlendStencil computeStencil(const ViewSpace& viewSpace, const ViewCamera& camera,
                             const StencilOptions& options);
 
+// The one key pose that stands for the camera where a single pose is shown (a far character's
+// impostor, render/impostor_atlas.h): the nearest key view's station nearer the camera's
+// distance. An index into viewSpace.poses().
+std::uint32_t nearestKeyPose(const ViewSpace& viewSpace, const ViewCamera& camera);
+
 // Checks that `options` can be used with `viewSpace` (messages suitable for a CLI flag error).
 Status checkStencilOptions(const ViewSpace& viewSpace, const StencilOptions& options);
 

@@ -126,6 +126,7 @@ void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
 
 // The one key pose an impostor shows: the nearest key view's (the metric; lowest index on ties)
 // heavier bracketing station. No weights: a far character needs no blend.
+// viewspace/stencil.h nearestKeyPose: the nearest key view's station nearer the camera.
 uint nearestKeyPose(CrowdArchetypeGpu arch, LocalCamera cam) {
   uint best = 0u;
   float bestDelta = 3.4e38;
