@@ -1,6 +1,6 @@
 # One static library per module; a module may depend only on the modules listed here
 # (docs/OVERVIEW.md explains each).
-vantage_add_library(core SOURCES core/log.cpp core/file.cpp DEPENDS glm::glm)
+vantage_add_library(core SOURCES core/log.cpp core/file.cpp core/camera.cpp DEPENDS glm::glm)
 vantage_add_library(asset SOURCES asset/character.cpp asset/gltf_import.cpp
                     DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf)
 vantage_add_library(anim SOURCES anim/pose.cpp anim/ik.cpp DEPENDS vantage_asset)

@@ -109,7 +109,7 @@ TEST_F(GpuRender, CharacterCoversFrameAndIsLit) {
     lo = glm::min(lo, v.position);
     hi = glm::max(hi, v.position);
   }
-  const render::Camera camera = render::frameBox(lo, hi, 1.0f);
+  const Camera camera = render::frameBox(lo, hi, 1.0f);
   renderer.update(0, p.palette, p.pose.morphWeights,
                   render::makeFrameUniforms(camera, 1.0f, Lighting{}));
   const glm::vec4 clear(0.0f, 0.0f, 1.0f, 1.0f);  // pure blue: easy to tell apart
@@ -164,9 +164,12 @@ TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
     targets.push_back(std::make_unique<render::OffscreenTarget>(*ctx_, extent));
   render::CharacterRenderer renderer(*ctx_, *c, render::kOffscreenColorFormat,
                                      render::kDepthFormat, frames.size());
-  render::Camera camera;
+  Camera camera;
   camera.position = {0.0f, 3.0f, 12.0f};
-  camera.target = {0.0f, 2.0f, 0.0f};
+  camera.lookAt = {0.0f, 2.0f, 0.0f};
+  camera.fovYDegrees = 35.0f;
+  camera.nearPlane = 0.05f;
+  camera.farPlane = 100.0f;
   for (int frame = 0; frame < 6; ++frame) {
     gpu::FrameSlot& slot = frames.begin();
     Posed p = poseAt(*c, 0, 0.1f * frame);

@@ -10,12 +10,6 @@
 
 namespace vantage {
 
-glm::mat4 GlobalCamera::view() const { return lookAtSafe(position, lookAt, up); }
-
-glm::mat4 GlobalCamera::projection(float aspect) const {
-  return perspectiveVulkan(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
-}
-
 glm::mat4 placementMatrix(const Instance& in) {
   glm::mat4 m = glm::rotate(glm::mat4(1.0f), in.yaw, glm::vec3(0.0f, 1.0f, 0.0f));
   m[0] *= in.scale;

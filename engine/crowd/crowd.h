@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "asset/character.h"
+#include "core/camera.h"
 #include "core/result.h"
 #include "viewspace/camera_path.h"
 #include "viewspace/stencil.h"
@@ -61,17 +62,9 @@ struct Instance {
   glm::vec3 tint{1.0f};
 };
 
-struct GlobalCamera {
-  glm::vec3 position{0.0f, 2.0f, 10.0f};
-  glm::vec3 lookAt{0.0f};
-  glm::vec3 up{0.0f, 1.0f, 0.0f};
-  float fovYDegrees = 45.0f;
-  float nearPlane = 0.1f;
-  float farPlane = 500.0f;
+// The camera every character's local camera is mapped from, at an animation time.
+struct GlobalCamera : Camera {
   float time = 0.0f;  // animation runtime (s)
-
-  glm::mat4 view() const;
-  glm::mat4 projection(float aspect) const;  // Vulkan clip space (y down, depth 0..1)
 };
 
 struct Crowd {

@@ -1,19 +1,9 @@
 #include "render/camera.h"
 
-#include "core/math.h"
-
 #include <algorithm>
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 namespace vantage::render {
-
-glm::mat4 Camera::view() const { return lookAtSafe(position, target, up); }
-
-glm::mat4 Camera::projection(float aspect) const {
-  return perspectiveVulkan(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);
-}
 
 Camera frameBox(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect,
                 const glm::vec3& viewDirection) {
@@ -24,7 +14,7 @@ Camera frameBox(const glm::vec3& boxMin, const glm::vec3& boxMax, float aspect,
   const float halfY = glm::radians(cam.fovYDegrees) * 0.5f;
   const float halfX = std::atan(std::tan(halfY) * aspect);
   const float distance = 1.08f * radius / std::sin(std::min(halfX, halfY));
-  cam.target = center;
+  cam.lookAt = center;
   cam.position = center - glm::normalize(viewDirection) * distance;
   cam.nearPlane = std::max(distance - 2.0f * radius, distance * 0.01f);
   cam.farPlane = distance + 2.0f * radius;

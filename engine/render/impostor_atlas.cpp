@@ -72,8 +72,8 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
         Camera cam;
         cam.fovYDegrees = 6.0f;
         const float distance = 0.5f * h / std::tan(glm::radians(cam.fovYDegrees) * 0.5f);
-        cam.target = glm::vec3(frame.frame);
-        cam.position = cam.target + distance * glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw));
+        cam.lookAt = glm::vec3(frame.frame);
+        cam.position = cam.lookAt + distance * glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw));
         cam.nearPlane = distance - std::max(w, h);
         cam.farPlane = distance + std::max(w, h);
         // The square tile holds the w x h frame: the projection's aspect stretches it.

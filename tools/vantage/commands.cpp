@@ -93,7 +93,7 @@ struct Shot {
   const Character* character = nullptr;
   std::vector<glm::mat4> palette;
   std::vector<float> morphWeights;
-  render::Camera camera;
+  Camera camera;
   std::string description;  // for the timing line
 };
 
@@ -147,7 +147,8 @@ Result<Shot> viewSpaceShot(const LoadedViewSpace& loaded, const Args& args) {
   shot.palette = eval.palette;
   shot.morphWeights = eval.pose.morphWeights;
   shot.camera.position = position;
-  shot.camera.target = lookAt;
+  shot.camera.lookAt = lookAt;
+  shot.camera.fovYDegrees = 35.0f;
   shot.camera.nearPlane = std::max(0.01f, 0.02f * camera->distance);
   shot.camera.farPlane = 100.0f * std::max(1.0f, camera->distance);
   char distanceText[32];
@@ -280,9 +281,9 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
                     [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
     poseAt(character, clip, duration > 0.0f ? std::fmod(t, duration) : 0.0f, posed, false);
     const float aspect = float(extent.width) / float(extent.height);
-    render::Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect,
+    Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect,
                                              glm::vec3(-std::sin(0.3f * t), -0.2f, -std::cos(0.3f * t)));
-    camera.target = center;
+    camera.lookAt = center;
     renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
                     render::makeFrameUniforms(camera, aspect, Lighting{}));
     renderer.recordSkin(slot.cmd, slot.index);
