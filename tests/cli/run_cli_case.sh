@@ -106,7 +106,7 @@ PY
       "$work/frames/stats.json" || fail "stats.json is wrong" ;;
   scene_one_png)
     scene=$(dirname "$assets")/mexican_wave/scene.json
-    expect 0 'wrote' "" -- render "$scene" --frames 1 --size 96x64 --out "$work/one.png"
+    expect 0 'wrote' "" -- render "$scene" --size 96x64 --out "$work/one.png"
     [ -f "$work/one.png" ] && head -c 8 "$work/one.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "not a PNG file"
     expect 2 '' "" -- render "$scene" --frames 3 --size 96x64 --out "$work/three.png"
     grep -q 'holds one frame' "$err" || fail "no message about the single-frame name" ;;

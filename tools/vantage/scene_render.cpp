@@ -104,7 +104,8 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   auto loaded = loadScene(input, so);
   if (!loaded) return std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str()), kExitBadInput;
   const Scene& scene = *loaded;
-  std::uint32_t frames = scene.frames;
+  // One PNG named without a pattern holds one frame: the first of the path unless told.
+  std::uint32_t frames = FrameSink::singlePng(out) ? 1 : scene.frames;
   if (auto f = args.get("--frames")) {
     auto v = parseUint("--frames", *f, 1, 100000);
     if (!v) return std::fprintf(stderr, "vantage render: %s\n", v.error().message.c_str()), kExitUsage;
