@@ -17,6 +17,8 @@ layout(location = 2) in vec3 inShadowed;   // sRGB-encoded
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const float visible = kShadowed ? sunVisibility(shadowMap, inShadowCoord, frame.shadow) : 1.0;
-  outColor = vec4(targetColorFromSrgb(mix(inShadowed, inSunlit, visible)), 1.0);
+  // Out of every shadow's reach: the sunlit colour, the shadow inputs unread.
+  const vec3 color = kShadowed ? mix(inShadowed, inSunlit, sunVisibility(shadowMap, inShadowCoord, frame.shadow))
+                               : inSunlit;
+  outColor = vec4(targetColorFromSrgb(color), 1.0);
 }
