@@ -37,31 +37,32 @@ void main() {
   const uint index = gl_GlobalInvocationID.x;
   if (index >= frame.counts.x) return;
   // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
-  // is a gather, and the instance's inverse matrix serves only the rigid mapping.
+  // is a gather (and every store dear), and the instance's inverse matrix serves only the rigid
+  // mapping. Cull: the world bound against the six planes (conservative). Most of a stadium's
+  // instances stop here, having read four floats and stored nothing unless they just left the view.
+  const vec4 bound = instances[index].bound;
+  const vec3 center = bound.xyz;
+  const float radius = bound.w;
+  bool visible = true;
+  if (frame.counts.w != 0u)
+    for (int p = 0; p < 6; ++p)
+      if (dot(frame.frustum[p].xyz, center) + frame.frustum[p].w < -radius) visible = false;
+  if (!visible) {  // keeps its local camera and LOD
+    if (states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
+    return;
+  }
   const uvec4 info = instances[index].info;
+  const mat4 placement = instances[index].placement;
+
   CrowdArchetypeGpu arch = archetypes[info.x];
   if (frame.options.y != 0u) {  // the viewer's r and weighting mode, for every archetype
     arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
     const uint mode = frame.options.y >> 8;
     if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
   }
-  const mat4 placement = instances[index].placement;
+  const uvec4 state = states[index].info;
 
-  // Cull: the bound sphere against the six planes (conservative).
-  const vec3 center = (placement * vec4(arch.bound.xyz, 1.0)).xyz;
-  const float radius = arch.bound.w * instances[index].shape.x;
-  bool visible = true;
-  if (frame.counts.w != 0u)
-    for (int p = 0; p < 6; ++p)
-      if (dot(frame.frustum[p].xyz, center) + frame.frustum[p].w < -radius) visible = false;
-  InstanceStateGpu state = states[index];
-  if (!visible) {  // keeps its local camera and LOD
-    states[index].info.y = VANTAGE_NONE;
-    return;
-  }
-
-  const uint lod = chooseLod(projectedRadius(center, radius), state.info.z != 0u ? state.info.x : 0u,
-                             arch.stencil.z);
+  const uint lod = chooseLod(projectedRadius(center, radius), state.z != 0u ? state.x : 0u, arch.stencil.z);
   LocalCamera cam = mapCamera(index, info.y, arch);
   const uint slot = atomicAdd(counters.visible.x, 1u);
   states[index].lookAtTime = vec4(cam.lookAt, cam.time);

@@ -239,10 +239,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   std::vector<gpu::InstanceGpu> instances;
   for (const Instance& in : crowd.instances) {
     const glm::mat4 placement = placementMatrix(in);
+    const BoundingSphere bound = worldBound(crowd.archetypes[in.archetype], in);
     instances.push_back({placement, glm::inverse(placement),
                          glm::vec4(in.scale, in.phase, in.waveWidth, waveAzimuth(crowd, in.position)),
                          glm::uvec4(in.archetype, static_cast<std::uint32_t>(in.mapping), 0, 0),
-                         glm::vec4(in.tint, 1.0f)});
+                         glm::vec4(in.tint, 1.0f), glm::vec4(bound.center, bound.radius)});
   }
   archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage);
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);

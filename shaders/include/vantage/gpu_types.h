@@ -175,8 +175,10 @@ struct InstanceGpu {
   vec4 shape;        // x scale, y phase, z wave width, w azimuth around the wave centre
   uvec4 info;        // x archetype, y mapping kind
   vec4 tint;         // rgb
+  vec4 bound;        // world space, conservative over every pose (crowd/reference.h worldBound):
+                     // xyz centre, w radius; culling reads only this for characters it drops
 };
-VANTAGE_CHECK_LAYOUT(InstanceGpu, 176);
+VANTAGE_CHECK_LAYOUT(InstanceGpu, 192);
 
 // Persistent per instance across frames: a culled character keeps its local camera.
 struct InstanceStateGpu {
