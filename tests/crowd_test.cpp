@@ -58,6 +58,16 @@ Crowd randomCrowd(std::uint32_t count, std::uint32_t seed) {
   return crowd;
 }
 
+// A camera somewhere over the random crowd, looking near its middle, at a random time.
+GlobalCamera randomCamera(std::mt19937& rng, float minHeight) {
+  std::uniform_real_distribution<float> pos(-80.0f, 80.0f), h(minHeight, 30.0f), t(0.0f, 3.0f);
+  GlobalCamera cam;
+  cam.position = {pos(rng), h(rng), pos(rng)};
+  cam.lookAt = {pos(rng) * 0.3f, 1.0f, pos(rng) * 0.3f};
+  cam.time = t(rng);
+  return cam;
+}
+
 class GpuCrowd : public test::GpuTest {
  protected:
   // Runs one frame (compute + draw into an offscreen target) and reads the results back.
@@ -92,12 +102,8 @@ TEST_F(GpuCrowd, MappingStencilsAndPalettesMatchCpuReferenceForTenThousandCharac
   render::CrowdFrameSettings settings;
   settings.cull = false;  // every character is evaluated
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> pos(-80.0f, 80.0f), h(0.5f, 30.0f), t(0.0f, 3.0f);
   for (int f = 0; f < 3; ++f) {
-    GlobalCamera cam;
-    cam.position = {pos(rng), h(rng), pos(rng)};
-    cam.lookAt = {pos(rng) * 0.3f, 1.0f, pos(rng) * 0.3f};
-    cam.time = t(rng);
+    const GlobalCamera cam = randomCamera(rng, 0.5f);
     const auto rb = frame(renderer, cam, settings);
     ASSERT_EQ(rb.counters.visible.x, crowd.instances.size());
     std::vector<bool> seen(crowd.instances.size(), false);
@@ -284,14 +290,10 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   render::CrowdFrameSettings settings;
   settings.cull = false;  // every character evaluated; at 160x120 nearly all are impostors
   std::mt19937 rng(9);
-  std::uniform_real_distribution<float> pos(-80.0f, 80.0f), h(2.0f, 30.0f), t(0.0f, 3.0f);
   std::uint32_t impostors = 0, poseMismatches = 0;
   float worstCenter = 0.0f, worstHeading = 0.0f, worstSize = 0.0f;
   for (int f = 0; f < 3; ++f) {
-    GlobalCamera cam;
-    cam.position = {pos(rng), h(rng), pos(rng)};
-    cam.lookAt = {pos(rng) * 0.3f, 1.0f, pos(rng) * 0.3f};
-    cam.time = t(rng);
+    const GlobalCamera cam = randomCamera(rng, 2.0f);
     const auto rb = frame(renderer, cam, settings);
     ASSERT_EQ(rb.impostorQuads.size(), rb.stencils.size());
     for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
