@@ -1,8 +1,10 @@
 // Scene files: the shipped Mexican-wave scene loads and lays out its crowd; bad scenes get an
 // error naming the file and the JSON path. Which scenery triangles the crowd's shadow can reach.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -230,6 +232,40 @@ TEST(Picking, PicksTheFrontCharacterTheRayHitsAndNothingBesideIt) {
   pixelRay(cam, 99.5f, 49.5f, 200.0f, 100.0f, &o, &d);
   EXPECT_NEAR(glm::dot(d, glm::normalize(cam.lookAt - cam.position)), 1.0f, 1e-4f);
   EXPECT_LT(glm::length(o - cam.position), cam.nearPlane * 1.5f);
+}
+
+// The procedural pitch is closed: every edge inside the oval is shared by two of its triangles
+// (a T-junction between slices would leave cracks the sky shows through); the rest lie on its rim.
+TEST(Stadium, PitchHasNoCracks) {
+  StadiumOptions so;
+  so.rows = 2;
+  const Character st = buildStadium(so);
+  std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> edges;
+  auto key = [](const glm::vec3& p) { return std::array<float, 3>{p.x, p.y, p.z}; };
+  ASSERT_EQ(st.primitives.size(), 3u);  // the stands, then the pitch's two shades
+  for (std::size_t p = 1; p < st.primitives.size(); ++p) {
+    const Primitive& prim = st.primitives[p];
+    for (std::uint32_t i = prim.firstIndex; i < prim.firstIndex + prim.indexCount; i += 3) {
+      const glm::vec3 p0 = st.vertices[st.indices[i]].position, p1 = st.vertices[st.indices[i + 1]].position,
+                      p2 = st.vertices[st.indices[i + 2]].position;
+      if (glm::length(glm::cross(p1 - p0, p2 - p0)) < 1e-9f) continue;  // at the oval's tips: no area
+      for (int k = 0; k < 3; ++k) {
+        auto a = key(st.vertices[st.indices[i + k]].position), b = key(st.vertices[st.indices[i + (k + 1) % 3]].position);
+        if (b < a) std::swap(a, b);
+        ++edges[{a, b}];
+      }
+    }
+  }
+  const float rx = so.innerRadiusX, rz = so.innerRadiusZ;
+  auto onRim = [&](const std::array<float, 3>& p) {
+    return std::abs((p[0] / rx) * (p[0] / rx) + (p[2] / rz) * (p[2] / rz) - 1.0f) < 1e-3f;
+  };
+  std::size_t open = 0;
+  for (const auto& [edge, count] : edges) {
+    EXPECT_LE(count, 2);
+    if (count == 1 && !(onRim(edge.first) && onRim(edge.second))) ++open;
+  }
+  EXPECT_EQ(open, 0u) << "edges used by one triangle inside the pitch";
 }
 
 // The sun's orthographic clip space around a sphere of the scene (as render/scene_renderer.cpp).

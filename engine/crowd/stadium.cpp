@@ -39,7 +39,9 @@ void addPitch(Character& c, float rx, float rz) {
         const float x0 = rx * (-1.0f + 2.0f * float(k * kSlices + j) / float(kStripes * kSlices));
         const float x1 = rx * (-1.0f + 2.0f * float(k * kSlices + j + 1) / float(kStripes * kSlices));
         const float d0 = halfDepth(x0), d1 = halfDepth(x1);
-        const std::uint32_t cells = std::max(1u, std::uint32_t(std::ceil(2.0f * std::max(d0, d1) / 3.0f)));
+        // The same count for every slice: neighbours then share their edge's vertices exactly
+        // (different counts would leave T-junctions, and cracks the sky shows through).
+        const std::uint32_t cells = std::max(1u, std::uint32_t(std::ceil(2.0f * rz / 3.0f)));
         const std::uint32_t base = std::uint32_t(c.vertices.size());
         for (std::uint32_t i = 0; i <= cells; ++i) {  // pairs (x0, z), (x1, z) from -z to +z
           const float f = -1.0f + 2.0f * float(i) / float(cells);
