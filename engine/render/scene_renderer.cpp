@@ -40,7 +40,14 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
                                                        shadowSampler_);
-  fitShadow(crowd);
+  std::vector<BoundingSphere> casters;  // every character's bound over all its poses
+  casters.reserve(crowd.instances.size());
+  for (const Instance& in : crowd.instances) casters.push_back(worldBound(crowd.archetypes[in.archetype], in));
+  fitShadow(casters);
+  // Scenery no character's shadow can reach skips the lookup; the margin holds the normal
+  // offset and the 2x2 filter (4 texels in clip units). Without shadows none looks up.
+  if (!l.shadows) casters.clear();
+  environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(shadowMaps_[0].extent().width));
   drawShadows_.assign(framesInFlight, false);
   layers_.resize(framesInFlight);
 }
@@ -52,16 +59,12 @@ SceneRenderer::~SceneRenderer() {
   vkDestroySampler(ctx_.device(), shadowSampler_, nullptr);
 }
 
-void SceneRenderer::fitShadow(const Crowd& crowd) {
+void SceneRenderer::fitShadow(std::span<const BoundingSphere> casters) {
   // The box around every character's conservative bound and the scenery.
   glm::vec3 lo = environment_->boundsMin(), hi = environment_->boundsMax();
-  std::vector<BoundingSphere> casters;
-  casters.reserve(crowd.instances.size());
-  for (const Instance& in : crowd.instances) {
-    const BoundingSphere s = worldBound(crowd.archetypes[in.archetype], in);
+  for (const BoundingSphere& s : casters) {
     lo = glm::min(lo, s.center - s.radius);
     hi = glm::max(hi, s.center + s.radius);
-    casters.push_back(s);
   }
   if (!(lo.x <= hi.x)) lo = hi = glm::vec3(0.0f);
   const glm::vec3 center = 0.5f * (lo + hi);
@@ -86,10 +89,6 @@ void SceneRenderer::fitShadow(const Crowd& crowd) {
   const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMaps_[0].extent().width);
   shadow_.depthBias = 0.05f / depthRange;     // 5 cm
   shadow_.normalOffset = 1.5f * texel;
-  // Scenery no character's shadow can reach skips the lookup; the margin holds the normal
-  // offset and the 2x2 filter (4 texels in clip units). Without shadows none looks up.
-  if (!options_.lighting.shadows) casters.clear();
-  environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(shadowMaps_[0].extent().width));
 }
 
 void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,

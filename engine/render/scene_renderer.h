@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -70,7 +71,8 @@ class SceneRenderer {
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
 
  private:
-  void fitShadow(const Crowd& crowd);
+  // The sun's orthographic view around the characters' bounds and the scenery.
+  void fitShadow(std::span<const BoundingSphere> casters);
 
   gpu::Context& ctx_;
   SceneRenderOptions options_;
