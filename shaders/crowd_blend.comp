@@ -1,6 +1,8 @@
 #version 460
-// Per visible character: blend its key poses with its stencil (viewspace/blend.cpp), then the
-// hierarchy (one forward loop, parents first) and the skin palette (model * inverseBind).
+// Per character of the blend list (the visible ones with a mesh): its view-space stencil from the
+// local camera culling kept (viewspace/stencil.cpp), the blend of its key poses
+// (viewspace/blend.cpp), then the hierarchy (one forward loop, parents first) and the skin
+// palette (model * inverseBind).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -13,11 +15,16 @@ layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stati
 layout(std430, set = 0, binding = 4) readonly buffer Poses { JointTransformGpu poses[]; };
 layout(std430, set = 0, binding = 5) readonly buffer Parents { uint parents[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Entries { PaletteEntryGpu paletteEntries[]; };
-layout(std430, set = 0, binding = 7) readonly buffer Stencils { StencilGpu stencils[]; };
+layout(std430, set = 0, binding = 7) writeonly buffer Stencils { StencilGpu stencils[]; };
 layout(std430, set = 0, binding = 8) readonly buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 9) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 10) writeonly buffer Palettes { mat4 palettes[]; };
 layout(std430, set = 0, binding = 11) readonly buffer Slots { CrowdSlotGpu slots[]; };
+layout(std430, set = 0, binding = 12) readonly buffer States { InstanceStateGpu states[]; };
+layout(std430, set = 0, binding = 13) readonly buffer Hull { uvec4 hull[]; };
+layout(std430, set = 0, binding = 14) readonly buffer BlendList { uint blendList[]; };
+
+#include "vantage/stencil.glsl"
 
 mat4 toMatrix(vec4 q, vec3 t, vec3 s) {
   const float x = q.x, y = q.y, z = q.z, w = q.w;
@@ -29,11 +36,17 @@ mat4 toMatrix(vec4 q, vec3 t, vec3 s) {
 }
 
 void main() {
-  const uint slot = gl_GlobalInvocationID.x;
-  if (slot >= counters.visible.x) return;
-  if (slots[slot].info.y % VANTAGE_MAX_LODS == frame.options.x) return;  // impostor: no palette
-  const StencilGpu s = stencils[slot];
-  const CrowdArchetypeGpu arch = archetypes[instances[s.header.y].info.x];
+  if (gl_GlobalInvocationID.x >= counters.visible.z) return;
+  const uint slot = blendList[gl_GlobalInvocationID.x];
+  const uint index = slots[slot].info.x;
+  CrowdArchetypeGpu arch = archetypes[instances[index].info.x];
+  applyViewerStencil(arch);
+  const InstanceStateGpu state = states[index];
+  StencilGpu s;
+  computeStencil(arch, LocalCamera(state.lookAtTime.xyz, state.directionDistance.xyz,
+                                   state.directionDistance.w, state.lookAtTime.w), s);
+  s.header.y = index;
+  stencils[slot] = s;
   const uint nodes = arch.counts.y;
 
   // Up to two poses per entry (the bracketing stations), as in viewspace/blend.cpp.

@@ -1,9 +1,13 @@
 #version 460
 // Per instance: conservative frustum cull of the archetype's bound, LOD choice with hysteresis,
-// path mapping (global camera -> local camera, kept while culled), the view-space stencil (far
-// characters: the nearest key pose and their impostor quad), and compaction into
-// per-(archetype, LOD) draw lists. Mirrors crowd/reference.cpp and
-// viewspace/stencil.cpp; tests compare the two.
+// path mapping (global camera -> local camera, kept while culled), compaction into
+// per-(archetype, LOD) draw lists, and for far characters the nearest key pose and their
+// impostor quad. Characters with a mesh join the blend list: crowd_blend.comp computes their
+// stencils. Mirrors crowd/reference.cpp and viewspace/stencil.cpp; tests compare the two.
+//
+// lavapipe runs every statement for every group of 8 invocations, whichever branch its lanes
+// take (branches only mask lanes): work that few characters need (the stencil of the few with a
+// mesh) belongs in a pass over just those characters.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -26,6 +30,7 @@ layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slot
 layout(std430, set = 0, binding = 14) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
 layout(std430, set = 0, binding = 15) readonly buffer Rows { ImpostorRowGpu rows[]; };
 layout(std430, set = 0, binding = 16) writeonly buffer Quads { ImpostorQuadGpu quads[]; };
+layout(std430, set = 0, binding = 17) writeonly buffer BlendList { uint blendList[]; };
 
 layout(push_constant) uniform Push { CrowdCullPush push; };
 
@@ -54,12 +59,7 @@ void main() {
   const uvec4 info = instances[index].info;
   const mat4 placement = instances[index].placement;
 
-  CrowdArchetypeGpu arch = archetypes[info.x];
-  if (frame.options.y != 0u) {  // the viewer's r and weighting mode, for every archetype
-    arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
-    const uint mode = frame.options.y >> 8;
-    if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
-  }
+  const CrowdArchetypeGpu arch = archetypes[info.x];
   const uvec4 state = states[index].info;
 
   const uint lod = chooseLod(projectedRadius(center, radius), state.z != 0u ? state.x : 0u, arch.stencil.z);
@@ -83,10 +83,7 @@ void main() {
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instances[index].tint.rgb), 1.0)), 0u, 0u);
     quads[slot] = q;
   } else {
-    StencilGpu s;
-    computeStencil(arch, cam, s);
-    s.header.y = index;
-    stencils[slot] = s;
+    blendList[atomicAdd(counters.visible.z, 1u)] = slot;
   }
 
   const uint bucket = info.x * VANTAGE_MAX_LODS + lod;

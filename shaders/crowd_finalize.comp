@@ -1,7 +1,7 @@
 #version 460
 // One small group after culling: compacts the non-empty draw buckets to the front of the
 // indirect buffer (so vkCmdDrawIndexedIndirectCount replays only records that draw something)
-// and writes the blend pass's indirect dispatch size.
+// and writes the blend pass's indirect dispatch size (one invocation per blend-list entry).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -28,7 +28,7 @@ void main() {
     }
   }
   counters.drawCount = uvec4(n, m, 0u, 0u);
-  const uint groups = (counters.visible.x + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
+  const uint groups = (counters.visible.z + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
   // One group per character, spread over y past the 65,535 groups a dimension guarantees.
   const uint v = counters.visible.x;

@@ -279,6 +279,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                      MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
                   kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+  blendList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
   skinned_ = Buffer(ctx_, std::max<VkDeviceSize>(skinnedCapacity_, 1) * sizeof(gpu::CrowdSkinnedGpu),
                     kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
@@ -303,14 +304,14 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
-           {15, kSsbo, kCs}, {16, kSsbo, kCs}},
+           {15, kSsbo, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}, {11, kSsbo, kCs}},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs}},
           0, shaders::crowd_blend_comp);
   compute(skin_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -435,12 +436,12 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(waveSamples_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
-        .ssbo(impostorRows_).ssbo(impostorQuads_).write(dev);
+        .ssbo(impostorRows_).ssbo(impostorQuads_).ssbo(blendList_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
-        .ssbo(palettes_).ssbo(slots_).write(dev);
+        .ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_).ssbo(blendList_).write(dev);
     gpu::DescriptorWriter{s.skin}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
         .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
     graphicsSets(frame, shadows() ? options_.shadowMaps[i] : VK_NULL_HANDLE, &s.draw, &s.drawSkinned,
@@ -543,7 +544,8 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                           nullptr);
   vkCmdDispatch(cb, 1, 1, 1);
   stamp(cb, timestamps_, 5 * slot + 2);
-  // The blend dispatch size is read as an indirect argument; stencils by the blend shader.
+  // The blend dispatch size is read as an indirect argument; the blend list, slots and local
+  // cameras by the blend shader.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
@@ -659,7 +661,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &waveSamples_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
+                          &slots_, &blendList_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
                           &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;

@@ -131,7 +131,7 @@ PY
     python3 - "$work/layers.json" <<'PY' || fail "bench JSON lacks the layer figures"
 import json, sys
 r = json.load(open(sys.argv[1]))["results"][0]
-parts = {"sky", "scenery", "meshes", "impostors", "mesh_shadows", "impostor_shadows"}
+parts = {"sky", "scenery", "meshes", "impostors", "mesh_shadows", "impostor_shadows", "drawing"}
 assert set(r["layer_frames_ms"]) == parts | {"all"}, r["layer_frames_ms"]
 assert all(ms > 0 for ms in r["layer_frames_ms"].values())
 assert set(r["layer_cost_ms"]) == parts

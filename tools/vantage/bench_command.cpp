@@ -226,6 +226,11 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
     without("impostors", [](render::SceneLayers& l) { l.crowd.impostors = false; });
     without("mesh_shadows", [](render::SceneLayers& l) { l.shadowCasters.meshes = false; });
     without("impostor_shadows", [](render::SceneLayers& l) { l.shadowCasters.impostors = false; });
+    // Nothing drawn: what is left is the compute passes, the clears and the submission.
+    without("drawing", [](render::SceneLayers& l) {
+      l.sky = l.scenery = false;
+      l.crowd = l.shadowCasters = {false, false};
+    });
     BenchOptions round = o;
     round.runSeconds = 0.0;
     const std::uint32_t perRound = std::max(6u, o.frames / 6);

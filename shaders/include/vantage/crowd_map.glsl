@@ -1,12 +1,6 @@
 // Placement, LOD choice and path mapping for crowd passes (crowd/reference.cpp on the CPU).
 // Needs: frame (CrowdFrameGpu), instances[], waveSamples[].
-
-struct LocalCamera {
-  vec3 lookAt;
-  vec3 direction;
-  float distance;
-  float time;
-};
+#include "vantage/local_camera.glsl"
 
 float projectedRadius(vec3 center, float radius) {
   const float d = length(center - frame.cameraPosition.xyz);

@@ -209,7 +209,8 @@ VANTAGE_CHECK_LAYOUT(DrawCommandGpu, 20);
 
 // Counters reset every frame.
 struct CrowdCountersGpu {
-  uvec4 visible;         // x visible characters (= palette slots used), y skinned vertices used
+  uvec4 visible;         // x visible characters (= slots used), y skinned vertices used,
+                         // z characters with a mesh (the blend list's length)
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
   uvec4 drawCount;       // x non-empty mesh records, y non-empty impostor records (draw counts)
   uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character

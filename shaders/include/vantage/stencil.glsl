@@ -1,7 +1,8 @@
 // The view-space stencil on the GPU: viewspace/stencil.cpp, statement for statement (the
 // metric, r closest keys with index tie-break, Franke-Little / plain inverse-distance /
-// barycentric weights, station brackets). Needs keyViews[], stations[], hull[] and
-// LocalCamera (crowd_map.glsl).
+// barycentric weights, station brackets). Needs frame (CrowdFrameGpu), keyViews[], stations[]
+// and hull[].
+#include "vantage/local_camera.glsl"
 
 const float kAtKey = 1e-6;
 
@@ -106,6 +107,14 @@ void barycentricWeights(CrowdArchetypeGpu arch, LocalCamera cam, inout StencilGp
   for (int i = 0; i < 3; ++i)
     if (w[i] != 0.0) setEntry(s, n++, tri[i], w[i] / sum);
   s.header.x = n;
+}
+
+// The archetype's r and weighting mode, or the viewer's for every archetype (frame.options.y).
+void applyViewerStencil(inout CrowdArchetypeGpu arch) {
+  if (frame.options.y == 0u) return;
+  arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
+  const uint mode = frame.options.y >> 8;
+  if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
 }
 
 void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
