@@ -1,7 +1,7 @@
 vantage_add_shaders(
   TARGET vantage_shaders
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
-  SOURCES skin.comp mesh.vert mesh.frag crowd_cull.comp crowd_finalize.comp crowd_blend.comp
+  SOURCES skin.comp mesh.vert mesh.frag crowd_cull.comp crowd_map.comp crowd_finalize.comp crowd_blend.comp
           crowd.vert crowd.frag copy.comp crowd_skin.comp crowd_skinned.vert
           crowd_impostor.vert crowd_impostor.frag crowd_impostor_depth.frag crowd_shadowed.frag
           environment.vert environment.frag)

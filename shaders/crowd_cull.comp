@@ -1,101 +1,42 @@
 #version 460
-// Per instance: conservative frustum cull of the archetype's bound, LOD choice with hysteresis,
-// path mapping (global camera -> local camera, kept while culled), compaction into
-// per-(archetype, LOD) draw lists, and for far characters the nearest key pose and their
-// impostor quad. Characters with a mesh join the blend list: crowd_blend.comp computes their
-// stencils. Mirrors crowd/reference.cpp and viewspace/stencil.cpp; tests compare the two.
+// Per instance: conservative frustum cull of the archetype's bound. A visible instance takes the
+// next slot and enters the visible list, which crowd_map.comp (dispatched indirectly, one
+// invocation per slot) maps, poses and sorts into draw lists; a culled one keeps its local
+// camera and LOD. Mirrors crowd/reference.cpp; tests compare the two.
 //
-// lavapipe runs every statement for every group of 8 invocations, whichever branch its lanes
-// take (branches only mask lanes): work that few characters need (the stencil of the few with a
-// mesh) belongs in a pass over just those characters.
+// Two passes, not one: lavapipe runs every statement of a shader for every group of 8
+// invocations, whichever branch their lanes take (branches only mask lanes), so work that few
+// instances need (mapping and posing the visible quarter of a stadium) is done by a pass over
+// just those (measured at 100,000 instances, 26,000 visible: the frame with nothing drawn
+// 8.2 -> 6.9 ms).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
 layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
-layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
-layout(std430, set = 0, binding = 5) readonly buffer WaveSamples { WaveSampleGpu waveSamples[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
-layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu stencils[]; };
-layout(std430, set = 0, binding = 9) buffer Buckets { DrawCommandGpu buckets[]; };
-layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 12) readonly buffer BucketInfo { CrowdBucketGpu bucketInfo[]; };
-layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slots[]; };
-layout(std430, set = 0, binding = 14) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
-layout(std430, set = 0, binding = 15) readonly buffer Rows { ImpostorRowGpu rows[]; };
-layout(std430, set = 0, binding = 16) writeonly buffer Quads { ImpostorQuadGpu quads[]; };
-layout(std430, set = 0, binding = 17) writeonly buffer BlendList { uint blendList[]; };
-
-layout(push_constant) uniform Push { CrowdCullPush push; };
-
-#include "vantage/crowd_map.glsl"
-#include "vantage/srgb.glsl"
-#include "vantage/stencil.glsl"
+layout(std430, set = 0, binding = 18) writeonly buffer VisibleList { uint visibleList[]; };
 
 void main() {
   const uint index = gl_GlobalInvocationID.x;
   if (index >= frame.counts.x) return;
   // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
-  // is a gather (and every store dear), and the instance's inverse matrix serves only the rigid
-  // mapping. Cull: the world bound against the six planes (conservative). Most of a stadium's
-  // instances stop here, having read four floats and stored nothing unless they just left the view.
+  // is a gather (and every store dear). The world bound against the six planes (conservative);
+  // a culled instance stores nothing unless it just left the view.
   const vec4 bound = instances[index].bound;
-  const vec3 center = bound.xyz;
-  const float radius = bound.w;
   bool visible = true;
   if (frame.counts.w != 0u)
     for (int p = 0; p < 6; ++p)
-      if (dot(frame.frustum[p].xyz, center) + frame.frustum[p].w < -radius) visible = false;
-  if (!visible) {  // keeps its local camera and LOD
+      if (dot(frame.frustum[p].xyz, bound.xyz) + frame.frustum[p].w < -bound.w) visible = false;
+  if (!visible) {
     if (states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
     return;
   }
-  const uvec4 info = instances[index].info;
-  const mat4 placement = instances[index].placement;
-
-  const CrowdArchetypeGpu arch = archetypes[info.x];
-  const uvec4 state = states[index].info;
-
-  const uint lod = chooseLod(projectedRadius(center, radius), state.z != 0u ? state.x : 0u, arch.stencil.z);
-  LocalCamera cam = mapCamera(index, info.y, arch);
   const uint slot = atomicAdd(counters.visible.x, 1u);
-  states[index].lookAtTime = vec4(cam.lookAt, cam.time);
-  states[index].directionDistance = vec4(cam.direction, cam.distance);
-  states[index].info = uvec4(lod, slot, 1u, 0u);
-
-  const bool impostor = lod == frame.options.x;
-  if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
-    const uint pose = nearestKeyPose(arch, cam);
-    stencils[slot].header = uvec4(0u, index, pose, 0u);
-    // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
-    const uint row = impostors[info.x].rows.x + pose;
-    const ImpostorRowGpu tile = rows[row];
-    const float scale = instances[index].shape.x;
-    ImpostorQuadGpu q;
-    q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
-    q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
-    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instances[index].tint.rgb), 1.0)), 0u, 0u);
-    quads[slot] = q;
-  } else {
-    blendList[atomicAdd(counters.visible.z, 1u)] = slot;
-  }
-
-  const uint bucket = info.x * VANTAGE_MAX_LODS + lod;
-  // Compute skinning: room for this character's vertices (none left: it is not drawn).
-  uint first = VANTAGE_NONE;
-  const uint count = bucketInfo[bucket].mesh.y;
-  if (push.skinnedCapacity != 0u && !impostor) {
-    first = atomicAdd(counters.visible.y, count);
-    if (first > push.skinnedCapacity || count > push.skinnedCapacity - first) first = VANTAGE_NONE;  // full
-  }
-  slots[slot].info = uvec4(index, bucket, first, count);
-  if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
-  const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);
-  drawList[bucket * push.bucketCapacity + k] = uvec2(index, slot);
+  visibleList[slot] = index;
+  // The map pass's group count (its y and z are reset to 1).
+  atomicMax(counters.dispatchMap.x, slot / VANTAGE_CROWD_GROUP_SIZE + 1u);
 }

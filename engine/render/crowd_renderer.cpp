@@ -184,7 +184,7 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
-  for (VkPipeline p : {passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_})
+  for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_})
     vkDestroyPipeline(ctx_.device(), p, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_, &impostor_})
@@ -280,6 +280,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
                   kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   blendList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
+  visibleList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
   skinned_ = Buffer(ctx_, std::max<VkDeviceSize>(skinnedCapacity_, 1) * sizeof(gpu::CrowdSkinnedGpu),
                     kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
@@ -304,8 +305,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
-           {15, kSsbo, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}},
+           {15, kSsbo, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
+  // The map pass reads and writes what culling's set holds: the same layout, the same sets.
+  map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
@@ -436,7 +439,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .ssbo(waveSamples_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
-        .ssbo(impostorRows_).ssbo(impostorQuads_).ssbo(blendList_).write(dev);
+        .ssbo(impostorRows_).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
@@ -521,8 +524,9 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   vkCmdUpdateBuffer(cb, buckets_.handle(), 0, bucketTemplate_.size() * sizeof(gpu::DrawCommandGpu),
                     bucketTemplate_.data());
-  const gpu::CrowdCountersGpu zero{};
-  vkCmdUpdateBuffer(cb, counters_.handle(), 0, sizeof zero, &zero);
+  gpu::CrowdCountersGpu reset{};
+  reset.dispatchMap = glm::uvec4(0, 1, 1, 0);
+  vkCmdUpdateBuffer(cb, counters_.handle(), 0, sizeof reset, &reset);
   // The resets land before culling counts into them.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -533,8 +537,16 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_, 0, 0};
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
+  // The visible list and its count are complete before the map pass is sized by them and reads
+  // them.
+  gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, map_);
+  vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
   stamp(cb, timestamps_, 5 * slot + 1);
-  // Culling's counts and records are complete before finalize compacts them.
+  // The map pass's counts and records are complete before finalize compacts them.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -661,7 +673,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &waveSamples_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &blendList_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
+                          &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
                           &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;

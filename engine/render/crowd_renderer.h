@@ -1,9 +1,12 @@
-// The GPU crowd pipeline (issue 4): per frame, compute passes cull + map + stencil (one thread
-// per instance, compaction into per-(archetype, LOD) draw lists), finalize (compacts non-empty
-// draw records, sizes the blend dispatch), blend + hierarchy + palette (one thread per visible
-// character, dispatched indirectly), then one vkCmdDrawIndexedIndirectCount over the non-empty
-// (archetype, LOD) records with vertex-shader skinning. CPU reference: crowd/reference.h and
-// viewspace/evaluator.h.
+// The GPU crowd pipeline (issue 4): per frame, compute passes cull (one thread per instance:
+// the frustum test, a list of the visible), map (one thread per visible character, dispatched
+// indirectly: LOD, path mapping, the impostors' pose and quad, compaction into per-(archetype,
+// LOD) draw lists and a list of the characters with a mesh), finalize (compacts non-empty draw
+// records, sizes the blend dispatch), stencil + blend + hierarchy + palette (one thread per
+// character with a mesh, dispatched indirectly), then one vkCmdDrawIndexedIndirectCount over the
+// non-empty (archetype, LOD) records with vertex-shader skinning. Each pass runs over only the
+// characters that need its work: lavapipe executes every statement for every 8 invocations,
+// whichever branch their lanes take. CPU reference: crowd/reference.h and viewspace/evaluator.h.
 //
 // Resources: the frame uniforms exist per frame in flight (the CPU writes them); the GPU-written
 // buffers (stencils, palettes, draw lists, records, counters) are single and ordered by a barrier
@@ -173,7 +176,7 @@ class CrowdRenderer {
   gpu::Buffer archetypes_, keyViews_, stations_, hull_, waveSamples_, poses_, parents_, entries_,
       vertices_, indices_, instances_;
   // Written by the GPU.
-  gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_, blendList_,
+  gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_, blendList_, visibleList_,
       skinned_, bucketInfo_, impostorDraws_, impostorInfo_, impostorRows_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -188,6 +191,7 @@ class CrowdRenderer {
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
+  VkPipeline map_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
   VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
   // Depth-only, into the shadow map: draw_'s, drawSkinned_'s and impostor_'s layouts.
   VkPipeline shadowDraw_ = VK_NULL_HANDLE, shadowSkinned_ = VK_NULL_HANDLE,

@@ -101,7 +101,7 @@ VANTAGE_CHECK_LAYOUT(DrawPush, 80);
 
 
 // ---------------------------------------------------------------------------------------------
-// Crowd pipeline (render/crowd_renderer.h): cull+map+stencil -> finalize -> blend -> draw.
+// Crowd pipeline (render/crowd_renderer.h): cull -> map -> finalize -> stencil+blend -> draw.
 
 // Threads per work group of the crowd passes (one thread per instance / visible character).
 #define VANTAGE_CROWD_GROUP_SIZE 64
@@ -214,8 +214,9 @@ struct CrowdCountersGpu {
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
   uvec4 drawCount;       // x non-empty mesh records, y non-empty impostor records (draw counts)
   uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character
+  uvec4 dispatchMap;     // VkDispatchIndirectCommand for the map pass (reset to (0, 1, 1))
 };
-VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 64);
+VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 80);
 
 struct CrowdFrameGpu {
   mat4 viewProj;
