@@ -1,6 +1,7 @@
 // A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
 // projects the character onto the scenery and nowhere else; a UNORM target (the shaders encode
-// sRGB) shows the frame an _SRGB target does; frames in flight through the shadow pass, crowd,
+// sRGB) shows the frame an _SRGB target does; scenery out of view is skipped and the frame is
+// the same; frames in flight through the shadow pass, crowd,
 // scenery and sky have no hazards (synchronization validation).
 #include <cmath>
 
@@ -22,9 +23,10 @@ constexpr VkExtent2D kSize{192, 144};
 // One frame of `renderer` into an offscreen target, read back.
 std::vector<std::uint8_t> renderScene(gpu::Context& ctx, render::SceneRenderer& renderer,
                                       const GlobalCamera& camera,
-                                      VkFormat format = render::kOffscreenColorFormat) {
+                                      VkFormat format = render::kOffscreenColorFormat,
+                                      const render::SceneFrameSettings& settings = {}) {
   render::OffscreenTarget target(ctx, kSize, format);
-  renderer.update(0, camera, kSize);
+  renderer.update(0, camera, kSize, settings);
   ctx.submitAndWait([&](VkCommandBuffer cb) {
     renderer.recordBeforeRendering(cb, 0);
     target.begin(cb, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
@@ -123,6 +125,28 @@ TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {
   }
   EXPECT_GT(double(close) / double(pixels), 0.999);
   EXPECT_LT(sum / double(pixels), 0.5);
+}
+
+TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
+  // From the pitch towards one stand: most of the stadium is behind or beside the camera.
+  const Scene scene = test::loadWaveScene(2000);
+  render::SceneRenderOptions options;
+  options.lighting = scene.lighting;
+  options.lighting.shadowMapSize = 512;
+  GlobalCamera cam = scene.camera(0.0f);
+  cam.position = {0.0f, 2.0f, -18.0f};
+  cam.lookAt = {0.0f, 4.0f, -30.0f};
+  render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, options);
+  const auto culled = renderScene(*ctx_, renderer, cam);
+  const std::uint32_t drawn = renderer.environment().drawnTriangleCount(0);
+  render::SceneFrameSettings everything;
+  everything.cullScenery = false;
+  const auto all = renderScene(*ctx_, renderer, cam, render::kOffscreenColorFormat, everything);
+  EXPECT_EQ(renderer.environment().drawnTriangleCount(0), renderer.environment().triangleCount());
+  EXPECT_GT(drawn, 0u);
+  EXPECT_LT(drawn, renderer.environment().triangleCount() / 2);
+  EXPECT_TRUE(culled == all) << "the frame changed when the chunks out of view were skipped";
 }
 
 class SceneRenderSync : public test::GpuTest,

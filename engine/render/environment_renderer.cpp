@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "anim/pose.h"
+#include "crowd/reference.h"
 #include "crowd/shadow_receivers.h"
 #include "gpu/check.h"
 #include "render/target.h"
@@ -15,6 +16,9 @@ namespace {
 
 // Rows of the sky's clear: fine enough that neighbouring bands differ by about one 8-bit step.
 constexpr std::uint32_t kSkyBands = 64;
+// The scenery's chunks: a kChunkGrid x kChunkGrid grid over its ground-plane (x, z) box; a
+// triangle belongs to the cell of its centroid.
+constexpr std::uint32_t kChunkGrid = 8;
 
 }  // namespace
 
@@ -45,13 +49,12 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
         indices.push_back(scenery->indices[i]);  // absolute
     }
   }
-  indexCount_ = shadowedIndexCount_ = std::uint32_t(indices.size());
+  indexCount_ = std::uint32_t(indices.size());
   for (const gpu::EnvironmentVertexGpu& v : verts) positions_.push_back(glm::vec3(v.position));
   triangles_ = indices;
   if (verts.empty()) verts.resize(1);
-  if (indices.empty()) indices.resize(1);
   vertices_ = gpu::uploadBuffer<gpu::EnvironmentVertexGpu>(ctx, verts, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-  indices_ = gpu::uploadBuffer<std::uint32_t>(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  uploadChunks(std::vector<bool>(indexCount_ / 3, true));
 
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT, kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
   scenery_.device = dev;
@@ -91,6 +94,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
     sets_.push_back(set);
   }
   sky_.resize(slots);
+  draws_.resize(slots);
 }
 
 EnvironmentRenderer::~EnvironmentRenderer() {
@@ -101,8 +105,21 @@ EnvironmentRenderer::~EnvironmentRenderer() {
 }
 
 void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame,
-                                 const GlobalCamera& camera, VkExtent2D extent, const Lighting& lighting) {
+                                 const GlobalCamera& camera, VkExtent2D extent, const Lighting& lighting,
+                                 bool cull) {
   std::memcpy(frames_[slot].mapped(), &frame, sizeof frame);
+  // The chunks in view; neighbours in upload order (the same pipeline) become one draw.
+  const Frustum frustum = frustumFromViewProj(frame.viewProj);
+  std::vector<Draw>& draws = draws_[slot];
+  draws.clear();
+  for (const Chunk& c : chunks_) {
+    if (cull && !sphereIntersectsFrustum(frustum, c.bound.center, c.bound.radius)) continue;
+    if (!draws.empty() && draws.back().shadowed == c.shadowed &&
+        draws.back().firstIndex + draws.back().indexCount == c.firstIndex)
+      draws.back().indexCount += c.indexCount;
+    else
+      draws.push_back({c.firstIndex, c.indexCount, c.shadowed});
+  }
   const glm::mat4 inverseViewProj = glm::inverse(frame.viewProj);
   // Each band's colour is the sky's at the elevation of the ray through its middle row.
   std::vector<SkyBand>& bands = sky_[slot];
@@ -134,17 +151,49 @@ void EnvironmentRenderer::recordSky(VkCommandBuffer cb, std::uint32_t slot) {
 
 void EnvironmentRenderer::splitShadowReceivers(std::span<const BoundingSphere> casters,
                                                const glm::mat4& lightViewProj, float margin) {
-  const std::vector<bool> receives = shadowReceivers(positions_, triangles_, casters, lightViewProj, margin);
+  uploadChunks(shadowReceivers(positions_, triangles_, casters, lightViewProj, margin));
+}
+
+void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
+  const std::size_t triangleCount = triangles_.size() / 3;
+  auto centroid = [&](std::size_t t) {
+    return (positions_[triangles_[3 * t]] + positions_[triangles_[3 * t + 1]] + positions_[triangles_[3 * t + 2]]) / 3.0f;
+  };
+  auto cell = [&](std::size_t t) {
+    const glm::vec3 c = centroid(t), extent = glm::max(boundsMax_ - boundsMin_, glm::vec3(1e-6f));
+    const auto at = [](float f) { return std::min(std::uint32_t(std::max(f, 0.0f) * kChunkGrid), kChunkGrid - 1); };
+    return at((c.x - boundsMin_.x) / extent.x) * kChunkGrid + at((c.z - boundsMin_.z) / extent.z);
+  };
+  std::vector<std::vector<std::size_t>> runs(2 * kChunkGrid * kChunkGrid);  // (shadowed first, cell)
+  for (std::size_t t = 0; t < triangleCount; ++t) runs[(receives[t] ? 0 : kChunkGrid * kChunkGrid) + cell(t)].push_back(t);
   std::vector<std::uint32_t> ordered;
   ordered.reserve(triangles_.size());
-  for (bool pass : {true, false})
-    for (std::size_t t = 0; t < receives.size(); ++t)
-      if (receives[t] == pass)
-        ordered.insert(ordered.end(), triangles_.begin() + 3 * t, triangles_.begin() + 3 * t + 3);
-  shadowedIndexCount_ = 3 * std::uint32_t(std::count(receives.begin(), receives.end(), true));
+  chunks_.clear();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (runs[r].empty()) continue;
+    Chunk c;
+    c.firstIndex = std::uint32_t(ordered.size());
+    c.shadowed = r < kChunkGrid * kChunkGrid;
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::size_t t : runs[r])
+      for (int k = 0; k < 3; ++k) {
+        ordered.push_back(triangles_[3 * t + k]);
+        lo = glm::min(lo, positions_[triangles_[3 * t + k]]);
+        hi = glm::max(hi, positions_[triangles_[3 * t + k]]);
+      }
+    c.indexCount = std::uint32_t(ordered.size()) - c.firstIndex;
+    c.bound = {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
+    chunks_.push_back(c);
+  }
   triangles_ = ordered;
-  if (!ordered.empty())
-    indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  if (ordered.empty()) ordered.resize(1);
+  indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+}
+
+std::uint32_t EnvironmentRenderer::drawnTriangleCount(std::uint32_t slot) const {
+  std::uint32_t n = 0;
+  for (const Draw& d : draws_[slot]) n += d.indexCount / 3;
+  return n;
 }
 
 void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) {
@@ -152,13 +201,12 @@ void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) 
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.layout, 0, 1, &sets_[slot], 0,
                           nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
-  if (shadowedIndexCount_ > 0) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.pipeline);
-    vkCmdDrawIndexed(cb, shadowedIndexCount_, 1, 0, 0, 0);
-  }
-  if (shadowedIndexCount_ < indexCount_) {  // out of every shadow's reach: no lookup
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, unshadowed_);
-    vkCmdDrawIndexed(cb, indexCount_ - shadowedIndexCount_, 1, shadowedIndexCount_, 0, 0);
+  VkPipeline bound = VK_NULL_HANDLE;
+  for (const Draw& d : draws_[slot]) {
+    // Out of every shadow's reach: the pipeline without the lookup.
+    const VkPipeline p = d.shadowed ? scenery_.pipeline : unshadowed_;
+    if (p != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
+    vkCmdDrawIndexed(cb, d.indexCount, 1, d.firstIndex, 0, 0);
   }
 }
 

@@ -2,8 +2,10 @@
 // vertices (the rest pose) and lit by the sun with the crowd's shadows, and a horizon-to-zenith
 // sky. The sky is cleared, not drawn: horizontal bands of vkCmdClearAttachments, each its
 // elevation's colour (on lavapipe a shaded full-screen sky costs milliseconds, a clear almost
-// nothing; the camera never rolls, so rows share an elevation). Per frame in flight: the frame
-// constants.
+// nothing; the camera never rolls, so rows share an elevation). The scenery is cut into chunks (a
+// grid over the ground) and only the chunks in the camera's view are drawn: a stadium's stands
+// surround the camera, and lavapipe's one-threaded vertex stage shades and clips every triangle
+// it is given. Per frame in flight: the frame constants and the chunks drawn.
 #pragma once
 
 #include <cstdint>
@@ -37,14 +39,17 @@ class EnvironmentRenderer {
   glm::vec3 boundsMin() const { return boundsMin_; }
   glm::vec3 boundsMax() const { return boundsMax_; }
   std::uint32_t triangleCount() const { return indexCount_ / 3; }
+  // The triangles slot `slot`'s frame draws (those of the chunks in its view).
+  std::uint32_t drawnTriangleCount(std::uint32_t slot) const;
   // Draws the triangles no caster's shadow can reach (crowd/shadow_receivers.h) without the
   // shadow lookup. Outside any frame's use of the renderer (it re-uploads the indices).
   void splitShadowReceivers(std::span<const BoundingSphere> casters, const glm::mat4& lightViewProj,
                             float margin);
 
-  // The scenery's constants, and the sky for `camera` at `extent` (its gradient from `lighting`).
+  // The scenery's constants, the chunks in the view of `frame.viewProj` (every chunk when `cull`
+  // is false), and the sky for `camera` at `extent` (its gradient from `lighting`).
   void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, const GlobalCamera& camera,
-              VkExtent2D extent, const Lighting& lighting);
+              VkExtent2D extent, const Lighting& lighting, bool cull = true);
   // Inside dynamic rendering, first: the sky over the whole colour attachment.
   void recordSky(VkCommandBuffer cb, std::uint32_t slot);
   // Inside dynamic rendering: the scenery (after the crowd, so the depth test rejects what the
@@ -54,9 +59,25 @@ class EnvironmentRenderer {
  private:
   gpu::Context& ctx_;
   VkFormat colorFormat_;  // the sky's clear colours are stored as it says
-  std::uint32_t indexCount_ = 0, shadowedIndexCount_ = 0;  // the shadowed ones first
+  // Orders the triangles by (looks up the shadow map, chunk) and uploads them; `receives[t]`:
+  // triangle t of triangles_ looks up the shadow map.
+  void uploadChunks(const std::vector<bool>& receives);
+
+  std::uint32_t indexCount_ = 0;
   std::vector<glm::vec3> positions_;    // world space, for splitShadowReceivers
   std::vector<std::uint32_t> triangles_;  // LOD 0 indices as uploaded
+  // A run of uploaded indices: one chunk's triangles that look up the shadow map or do not.
+  struct Chunk {
+    std::uint32_t firstIndex = 0, indexCount = 0;
+    bool shadowed = true;
+    BoundingSphere bound;  // around its triangles
+  };
+  std::vector<Chunk> chunks_;  // in upload order: the shadowed ones first
+  struct Draw {
+    std::uint32_t firstIndex, indexCount;
+    bool shadowed;
+  };
+  std::vector<std::vector<Draw>> draws_;  // per slot: neighbouring chunks in view, merged
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;
   std::vector<gpu::Buffer> frames_;

@@ -115,7 +115,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
   f.shadow = glm::vec4(settings.shadow.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
-  environment_->update(slot, f, camera, viewport, l);
+  environment_->update(slot, f, camera, viewport, l, frame.cullScenery);
 }
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {

@@ -45,6 +45,7 @@ struct SceneFrameSettings {
   std::optional<StencilOptions> stencil;  // every archetype's r and weighting mode
   bool lodColors = false;
   bool shadows = true;  // false: the shadow map is cleared, not drawn (when built with shadows)
+  bool cullScenery = true;  // false: every chunk of the scenery is drawn, in view or not
   SceneLayers layers;
 };
 
