@@ -147,6 +147,16 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
   EXPECT_GT(drawn, 0u);
   EXPECT_LT(drawn, renderer.environment().triangleCount() / 2);
   EXPECT_TRUE(culled == all) << "the frame changed when the chunks out of view were skipped";
+  // Along the scene's own path, and from high above the pitch: the same frames either way.
+  std::vector<GlobalCamera> others;
+  for (float t : {1.0f, 3.5f, 6.0f, 9.5f}) others.push_back(scene.camera(t));
+  others.push_back(scene.camera(0.0f));
+  others.back().position = {0.0f, 80.0f, 5.0f};
+  others.back().lookAt = {0.0f, 0.0f, 0.0f};
+  for (const GlobalCamera& c : others)
+    EXPECT_TRUE(renderScene(*ctx_, renderer, c) ==
+                renderScene(*ctx_, renderer, c, render::kOffscreenColorFormat, everything))
+        << "camera at " << c.position.x << "," << c.position.y << "," << c.position.z;
 }
 
 class SceneRenderSync : public test::GpuTest,
