@@ -125,7 +125,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"ShadowsNotBoolean", "\"shadows\": true", "\"shadows\": \"yes\"", "lights.sun.shadows: expected true or false"},
         BadScene{"ShadowMapTooSmall", "\"shadowMapSize\": 1024", "\"shadowMapSize\": 100", "lights.sun.shadowMapSize: must be in [256, 8192]"},
         BadScene{"NegativeIntensity", "\"intensity\": 1.7", "\"intensity\": -1", "lights.sun.intensity"},
-        BadScene{"UnknownLightKey", "\"skyZenith\"", "\"skyTop\"", "lights.skyTop: unknown key"}),
+        BadScene{"UnknownLightKey", "\"skyZenith\"", "\"skyTop\"", "lights.skyTop: unknown key"},
+        BadScene{"LodPixelsOutOfOrder", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [40, 90]",
+                 "render.lodPixels: the full mesh's threshold must be >= the simplified mesh's"},
+        BadScene{"LodPixelsNegative", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [90, -1]",
+                 "render.lodPixels[1]: must be in [0, 100000] pixels"},
+        BadScene{"LodPixelsNotAPair", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [90]",
+                 "render.lodPixels: expected [full mesh, simplified mesh]"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(SceneFile, MixTakesArchetypesInProportion) {
@@ -166,6 +172,22 @@ TEST(WavePath, TableFollowsThePath) {
     const ViewCamera atSample = waveCamera(a.waveSamples, 17.0f / float(kWaveSamples - 1));
     EXPECT_NEAR(glm::length(atSample.direction - a.waveSamples[17].direction), 0.0f, 1e-5f);
   }
+}
+
+TEST(SceneFile, LodPixelsSetTheLevelThresholds) {
+  const std::string path = kWave + "/lod_pixels.json.tmp";
+  std::ofstream(path) << R"({"format": "vantage-scene", "version": 1,
+    "archetypes": [{"name": "blue", "viewSpace": "wave_blue.json"}],
+    "crowd": {"characters": 10},
+    "camera": {"keys": [{"time": 0, "position": [0, 6, 11], "lookAt": [0, 3, -20]},
+                        {"time": 4, "position": [11, 6, 0], "lookAt": [-30, 3, 0]}]},
+    "render": {"lodPixels": [120, 60.5]}})";
+  auto scene = loadScene(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->lod.pixels[0], 120.0f);
+  EXPECT_EQ(scene->lod.pixels[1], 60.5f);
+  EXPECT_EQ(scene->lod.pixels[2], 0.0f);
 }
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {

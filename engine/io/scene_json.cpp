@@ -205,7 +205,7 @@ Status parseRender(const Json& doc, Scene& scene) {
   if (!doc.contains("render")) return Ok{};
   const Json& r = doc["render"];
   VANTAGE_RETURN_IF_ERROR(json::requireObject(r, "render"));
-  VANTAGE_RETURN_IF_ERROR(json::checkKeys(r, "render", {"size", "frames", "fps"}));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(r, "render", {"size", "frames", "fps", "lodPixels"}));
   if (r.contains("size")) {
     const Json& s = r["size"];
     if (!s.is_array() || s.size() != 2) return Error{"render.size: expected [width, height]"};
@@ -224,6 +224,18 @@ Status parseRender(const Json& doc, Scene& scene) {
     VANTAGE_TRY(f, json::toFloat(r["fps"], "render.fps"));
     if (*f <= 0.0f || *f > 1000.0f) return Error{"render.fps: must be in (0, 1000]"};
     scene.fps = *f;
+  }
+  if (r.contains("lodPixels")) {
+    const Json& l = r["lodPixels"];
+    if (!l.is_array() || l.size() != 2) return Error{"render.lodPixels: expected [full mesh, simplified mesh]"};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string path = "render.lodPixels[" + std::to_string(k) + "]";
+      VANTAGE_TRY(px, json::toFloat(l[k], path));
+      if (!(*px >= 0.0f && *px <= 100000.0f)) return Error{path + ": must be in [0, 100000] pixels"};
+      scene.lod.pixels[k] = *px;
+    }
+    if (scene.lod.pixels[0] < scene.lod.pixels[1])
+      return Error{"render.lodPixels: the full mesh's threshold must be >= the simplified mesh's"};
   }
   return Ok{};
 }

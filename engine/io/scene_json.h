@@ -10,6 +10,7 @@
 #include "core/lighting.h"
 #include "core/result.h"
 #include "crowd/crowd.h"
+#include "crowd/reference.h"
 #include "crowd/scenes.h"
 #include "crowd/stadium.h"
 #include "viewspace/camera_path.h"
@@ -28,6 +29,7 @@ struct Scene {
   float fovYDegrees = 60.0f, nearPlane = 0.5f, farPlane = 400.0f;
   std::uint32_t width = 1280, height = 720, frames = 240;
   float fps = 30.0f;
+  LodThresholds lod;            // "render.lodPixels"
   Lighting lighting;            // "lights"
 
   // The global camera at runtime t.

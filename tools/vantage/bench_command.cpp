@@ -146,6 +146,7 @@ struct BenchScene {
   std::function<GlobalCamera(float)> camera;
   const Character* stadium = nullptr;  // drawn with the crowd when set
   Lighting lighting;
+  LodThresholds lod;
 };
 
 BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t count,
@@ -163,6 +164,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   so.crowd.skinning = skinning;
   so.lighting = scene.lighting;
   so.lighting.shadows = scene.lighting.shadows && o.shadows;
+  so.lod = scene.lod;
   render::SceneRenderer sceneRenderer(gpu, crowd, scene.stadium, render::kOffscreenColorFormat,
                                       render::kDepthFormat, ring.size(), so);
   render::CrowdRenderer& renderer = sceneRenderer.crowd();
@@ -330,6 +332,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     scene.camera = [sc](float t) { return sc->camera(std::fmod(t, std::max(sc->duration(), 1e-3f))); };
     if (sc->hasStadium) scene.stadium = &sc->stadium;
     scene.lighting = sc->lighting;
+    scene.lod = sc->lod;
     if (!args->get("--characters")) options->counts = {loadedScene->layout.characters};
   } else {
     std::stringstream ss(args->positional[0]);
@@ -395,6 +398,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   out["size"] = std::to_string(options->size.width) + "x" + std::to_string(options->size.height);
   out["input"] = args->positional[0];
   out["shadows"] = scene.lighting.shadows && options->shadows;  // the sun's shadow pass drawn
+  out["lod_pixels"] = {scene.lod.pixels[0], scene.lod.pixels[1]};  // render.lodPixels
   out["results"] = nlohmann::json::array();
   for (const BenchResult& r : results) {
     nlohmann::json j;

@@ -128,6 +128,7 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   gpu::FrameRing ring(gpu);
   render::SceneRenderOptions ro;
   ro.lighting = scene.lighting;
+  ro.lod = scene.lod;
   render::SceneRenderer sceneRenderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr,
                                       render::kOffscreenColorFormat, render::kDepthFormat, ring.size(), ro);
   render::CrowdRenderer& renderer = sceneRenderer.crowd();

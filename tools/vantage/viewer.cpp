@@ -268,6 +268,7 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
 
   render::SceneRenderOptions ro;
   ro.lighting = scene.lighting;
+  ro.lod = scene.lod;
   return runViewer(gpu, window, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr, ro, options,
                    [&](VkExtent2D extent, float dt, const render::CrowdRenderer::FrameCounts& counts, float averageMs) {
     const ImGuiIO& io = ImGui::GetIO();
