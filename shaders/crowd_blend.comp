@@ -1,6 +1,6 @@
 #version 460
 // Per character of the blend list (the visible ones with a mesh): its view-space stencil from the
-// local camera culling kept (viewspace/stencil.cpp), the blend of its key poses
+// local camera the map pass wrote (viewspace/stencil.cpp), the blend of its key poses
 // (viewspace/blend.cpp), then the hierarchy (one forward loop, parents first) and the skin
 // palette (model * inverseBind).
 #extension GL_GOOGLE_include_directive : require

@@ -1,5 +1,5 @@
 #version 460
-// One small group after culling: compacts the non-empty draw buckets to the front of the
+// One small group after the map pass: compacts the non-empty draw buckets to the front of the
 // indirect buffer (so vkCmdDrawIndexedIndirectCount replays only records that draw something)
 // and writes the blend pass's indirect dispatch size (one invocation per blend-list entry).
 #extension GL_GOOGLE_include_directive : require

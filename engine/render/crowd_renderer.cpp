@@ -527,7 +527,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   gpu::CrowdCountersGpu reset{};
   reset.dispatchMap = glm::uvec4(0, 1, 1, 0);
   vkCmdUpdateBuffer(cb, counters_.handle(), 0, sizeof reset, &reset);
-  // The resets land before culling counts into them.
+  // The resets land before culling and the map pass count into them.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -673,8 +673,9 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
   for (const Buffer* b : {&archetypes_, &keyViews_, &stations_, &hull_, &waveSamples_, &poses_,
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
-                          &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_, &impostorDraws_, &impostorInfo_, &impostorRows_,
-                          &impostorQuads_, &quadIndices_})
+                          &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
+                          &impostorDraws_, &impostorInfo_, &impostorRows_, &impostorQuads_,
+                          &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})

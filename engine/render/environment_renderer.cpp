@@ -156,16 +156,18 @@ void EnvironmentRenderer::splitShadowReceivers(std::span<const BoundingSphere> c
 
 void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
   const std::size_t triangleCount = triangles_.size() / 3;
-  auto centroid = [&](std::size_t t) {
-    return (positions_[triangles_[3 * t]] + positions_[triangles_[3 * t + 1]] + positions_[triangles_[3 * t + 2]]) / 3.0f;
-  };
-  auto cell = [&](std::size_t t) {
-    const glm::vec3 c = centroid(t), extent = glm::max(boundsMax_ - boundsMin_, glm::vec3(1e-6f));
-    const auto at = [](float f) { return std::min(std::uint32_t(std::max(f, 0.0f) * kChunkGrid), kChunkGrid - 1); };
+  auto vertex = [&](std::size_t t, int k) { return positions_[triangles_[3 * t + k]]; };
+  auto cell = [&](std::size_t t) {  // of the triangle's centroid
+    const glm::vec3 c = (vertex(t, 0) + vertex(t, 1) + vertex(t, 2)) / 3.0f;
+    const glm::vec3 extent = glm::max(boundsMax_ - boundsMin_, glm::vec3(1e-6f));
+    const auto at = [](float f) {
+      return std::min(std::uint32_t(std::max(f, 0.0f) * kChunkGrid), kChunkGrid - 1);
+    };
     return at((c.x - boundsMin_.x) / extent.x) * kChunkGrid + at((c.z - boundsMin_.z) / extent.z);
   };
-  std::vector<std::vector<std::size_t>> runs(2 * kChunkGrid * kChunkGrid);  // (shadowed first, cell)
-  for (std::size_t t = 0; t < triangleCount; ++t) runs[(receives[t] ? 0 : kChunkGrid * kChunkGrid) + cell(t)].push_back(t);
+  constexpr std::uint32_t kCells = kChunkGrid * kChunkGrid;
+  std::vector<std::vector<std::size_t>> runs(2 * kCells);  // the shadowed cells, then the others
+  for (std::size_t t = 0; t < triangleCount; ++t) runs[(receives[t] ? 0 : kCells) + cell(t)].push_back(t);
   std::vector<std::uint32_t> ordered;
   ordered.reserve(triangles_.size());
   chunks_.clear();
@@ -173,13 +175,13 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
     if (runs[r].empty()) continue;
     Chunk c;
     c.firstIndex = std::uint32_t(ordered.size());
-    c.shadowed = r < kChunkGrid * kChunkGrid;
+    c.shadowed = r < kCells;
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (std::size_t t : runs[r])
       for (int k = 0; k < 3; ++k) {
         ordered.push_back(triangles_[3 * t + k]);
-        lo = glm::min(lo, positions_[triangles_[3 * t + k]]);
-        hi = glm::max(hi, positions_[triangles_[3 * t + k]]);
+        lo = glm::min(lo, vertex(t, k));
+        hi = glm::max(hi, vertex(t, k));
       }
     c.indexCount = std::uint32_t(ordered.size()) - c.firstIndex;
     c.bound = {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};

@@ -277,7 +277,7 @@ struct ImpostorRowGpu {
 };
 VANTAGE_CHECK_LAYOUT(ImpostorRowGpu, 32);
 
-// One visible far character's quad, written by culling at its visible slot (the vertex shader
+// One visible far character's quad, written by the map pass at its visible slot (the vertex shader
 // of each pass only turns it towards its camera: on lavapipe the vertex stage is one thread).
 struct ImpostorQuadGpu {
   vec4 center;  // xyz world centre of the pose's frame, w heading (the character's +Z around +Y)
@@ -302,7 +302,7 @@ struct CrowdBucketGpu {
 };
 VANTAGE_CHECK_LAYOUT(CrowdBucketGpu, 16);
 
-// Per visible character (palette slot), written by culling: what compute skinning does.
+// Per visible character (palette slot), written by the map pass: what compute skinning does.
 struct CrowdSlotGpu {
   uvec4 info;  // x instance, y bucket, z first skinned vertex (VANTAGE_NONE: no room), w count
 };
