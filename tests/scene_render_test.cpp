@@ -53,6 +53,20 @@ float luminanceAt(const std::vector<std::uint8_t>& px, const GlobalCamera& cam, 
 
 class SceneRender : public test::GpuTest {};
 
+// The wave scene from the pitch, close to one stand's first rows: meshes, impostors, stands,
+// pitch, shadows and sky in view, most of the stadium behind or beside the camera.
+struct StandView {
+  Scene scene = test::loadWaveScene(2000);
+  render::SceneRenderOptions options;
+  GlobalCamera camera = scene.camera(0.0f);
+  StandView() {
+    options.lighting = scene.lighting;
+    options.lighting.shadowMapSize = 512;
+    camera.position = {0.0f, 2.0f, -18.0f};
+    camera.lookAt = {0.0f, 4.0f, -30.0f};
+  }
+};
+
 TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   // One standing humanoid in the middle of the procedural pitch, the sun low from +x.
   auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
@@ -97,20 +111,13 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
 }
 
 TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {
-  // The wave scene close to the first rows: meshes, impostors, stands, pitch, shadows and sky.
-  const Scene scene = test::loadWaveScene(2000);
-  render::SceneRenderOptions options;
-  options.lighting = scene.lighting;
-  options.lighting.shadowMapSize = 512;
-  GlobalCamera cam = scene.camera(0.0f);
-  cam.position = {0.0f, 2.0f, -18.0f};
-  cam.lookAt = {0.0f, 4.0f, -30.0f};
+  const StandView view;
   std::vector<std::uint8_t> frames[2];
   const VkFormat formats[2] = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM};
   for (int i = 0; i < 2; ++i) {
-    render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, formats[i], render::kDepthFormat, 1,
-                                   options);
-    frames[i] = renderScene(*ctx_, renderer, cam, formats[i]);
+    render::SceneRenderer renderer(*ctx_, view.scene.crowd, &view.scene.stadium, formats[i],
+                                   render::kDepthFormat, 1, view.options);
+    frames[i] = renderScene(*ctx_, renderer, view.camera, formats[i]);
   }
   ASSERT_EQ(frames[0].size(), frames[1].size());
   // The shaders' encode is within half a step of the exact curve; scenery and impostors blend
@@ -128,21 +135,15 @@ TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {
 }
 
 TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
-  // From the pitch towards one stand: most of the stadium is behind or beside the camera.
-  const Scene scene = test::loadWaveScene(2000);
-  render::SceneRenderOptions options;
-  options.lighting = scene.lighting;
-  options.lighting.shadowMapSize = 512;
-  GlobalCamera cam = scene.camera(0.0f);
-  cam.position = {0.0f, 2.0f, -18.0f};
-  cam.lookAt = {0.0f, 4.0f, -30.0f};
+  const StandView view;
+  const Scene& scene = view.scene;
   render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
-                                 render::kDepthFormat, 1, options);
-  const auto culled = renderScene(*ctx_, renderer, cam);
+                                 render::kDepthFormat, 1, view.options);
+  const auto culled = renderScene(*ctx_, renderer, view.camera);
   const std::uint32_t drawn = renderer.environment().drawnTriangleCount(0);
   render::SceneFrameSettings everything;
   everything.cullScenery = false;
-  const auto all = renderScene(*ctx_, renderer, cam, render::kOffscreenColorFormat, everything);
+  const auto all = renderScene(*ctx_, renderer, view.camera, render::kOffscreenColorFormat, everything);
   EXPECT_EQ(renderer.environment().drawnTriangleCount(0), renderer.environment().triangleCount());
   EXPECT_GT(drawn, 0u);
   EXPECT_LT(drawn, renderer.environment().triangleCount() / 2);
