@@ -1,7 +1,8 @@
 // A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
 // projects the character onto the scenery and nowhere else; a UNORM target (the shaders encode
 // sRGB) shows the frame an _SRGB target does; scenery out of view is skipped and the frame is
-// the same; frames in flight through the shadow pass, crowd,
+// the same; the shadow map's halves, redrawn in turn, add up to the whole map; frames in flight
+// through the shadow pass, crowd,
 // scenery and sky have no hazards (synchronization validation).
 #include <cmath>
 
@@ -139,11 +140,17 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
   const Scene& scene = view.scene;
   render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                  render::kDepthFormat, 1, view.options);
-  const auto culled = renderScene(*ctx_, renderer, view.camera);
+  // The second of two frames from `camera`: each frame redraws half of the shadow map, so after
+  // two both halves hold this camera's casters, whatever the renderer drew before.
+  auto settled = [&](const GlobalCamera& camera, const render::SceneFrameSettings& settings) {
+    renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, settings);
+    return renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, settings);
+  };
+  const auto culled = settled(view.camera, {});
   const std::uint32_t drawn = renderer.environment().drawnTriangleCount(0);
   render::SceneFrameSettings everything;
   everything.cullScenery = false;
-  const auto all = renderScene(*ctx_, renderer, view.camera, render::kOffscreenColorFormat, everything);
+  const auto all = settled(view.camera, everything);
   EXPECT_EQ(renderer.environment().drawnTriangleCount(0), renderer.environment().triangleCount());
   EXPECT_GT(drawn, 0u);
   EXPECT_LT(drawn, renderer.environment().triangleCount() / 2);
@@ -155,9 +162,33 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
   others.back().position = {0.0f, 80.0f, 5.0f};
   others.back().lookAt = {0.0f, 0.0f, 0.0f};
   for (const GlobalCamera& c : others)
-    EXPECT_TRUE(renderScene(*ctx_, renderer, c) ==
-                renderScene(*ctx_, renderer, c, render::kOffscreenColorFormat, everything))
+    EXPECT_TRUE(settled(c, {}) == settled(c, everything))
         << "camera at " << c.position.x << "," << c.position.y << "," << c.position.z;
+}
+
+TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
+  // Each frame redraws one half of the shadow map with the characters its camera sees. Renderers
+  // that first look at the sky (no characters: no casters), then twice at a stand, show the
+  // frame a new renderer shows at once (it draws the whole map in its first frame).
+  const StandView view;
+  const Scene& scene = view.scene;
+  GlobalCamera sky = view.camera;
+  sky.lookAt = sky.position + glm::vec3(0.0f, 100.0f, 1.0f);
+  auto renderer = [&] {
+    return std::make_unique<render::SceneRenderer>(*ctx_, scene.crowd, &scene.stadium,
+                                                   render::kOffscreenColorFormat, render::kDepthFormat,
+                                                   1, view.options);
+  };
+  const auto whole = renderScene(*ctx_, *renderer(), view.camera);
+  std::vector<std::uint8_t> firstHalf[2];
+  for (int skyFrames = 1; skyFrames <= 2; ++skyFrames) {  // either half redrawn first
+    const auto turns = renderer();
+    for (int k = 0; k < skyFrames; ++k) renderScene(*ctx_, *turns, sky);
+    firstHalf[skyFrames - 1] = renderScene(*ctx_, *turns, view.camera);
+    EXPECT_TRUE(renderScene(*ctx_, *turns, view.camera) == whole) << skyFrames << " sky frames";
+  }
+  // After one frame at the stand, one half still held no casters: shadows were missing there.
+  EXPECT_TRUE(firstHalf[0] != whole || firstHalf[1] != whole);
 }
 
 class SceneRenderSync : public test::GpuTest,

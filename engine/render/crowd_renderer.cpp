@@ -403,8 +403,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
   // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold an image
   // there too though their pipelines never read it (lavapipe dereferences every image in a bound
-  // set): another slot's map, because binding the map being drawn makes llvmpipe recompile its
-  // shaders every frame (measured: a fifth to a quarter of the CPU time).
+  // set): options_.shadowPassImage or another slot's map, because binding the map being drawn
+  // makes llvmpipe recompile its shaders every frame (measured: a fifth to a quarter of the CPU
+  // time).
   auto graphicsSets = [&](const Buffer& frame, VkImageView shadowMap, VkDescriptorSet* draw,
                           VkDescriptorSet* drawSkinned, VkDescriptorSet* impostor) {
     *draw = allocate(draw_.setLayout);
@@ -452,8 +453,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     if (shadows()) {
       shadowFrames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                  MemoryDomain::kUpload);
-      graphicsSets(shadowFrames_.back(), options_.shadowMaps[(i + 1) % framesInFlight], &s.shadowDraw,
-                   &s.shadowSkinned, &s.shadowImpostor);
+      const VkImageView held = options_.shadowPassImage ? options_.shadowPassImage
+                                                        : options_.shadowMaps[(i + 1) % framesInFlight];
+      graphicsSets(shadowFrames_.back(), held, &s.shadowDraw, &s.shadowSkinned, &s.shadowImpostor);
     }
     sets_.push_back(s);
   }

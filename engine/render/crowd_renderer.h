@@ -45,11 +45,15 @@ struct CrowdRenderOptions {
   // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
-  // The sun's shadow maps (render/scene_renderer.h), one per frame in flight, each in
+  // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
   // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
   std::vector<VkImageView> shadowMaps;
   VkSampler shadowSampler = VK_NULL_HANDLE;
+  // What the shadow pass's own sets hold at the shadow map's binding (never read): any depth image
+  // in DEPTH_STENCIL_READ_ONLY_OPTIMAL other than the map being drawn (binding that one makes
+  // llvmpipe recompile its shaders every frame). Null: the next slot's map (the maps must differ).
+  VkImageView shadowPassImage = VK_NULL_HANDLE;
 };
 
 // The sun's shadow map for one frame: the crowd is drawn into it from the light (recordShadow)

@@ -26,7 +26,7 @@ namespace vantage::render {
 
 class EnvironmentRenderer {
  public:
-  // `scenery` may be null (sky only). `shadowMaps`: one per frame in flight, sampled in
+  // `scenery` may be null (sky only). `shadowMaps`: one per frame in flight (may be the same), sampled in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL through `shadowSampler` (a depth-comparison sampler).
   EnvironmentRenderer(gpu::Context& ctx, const Character* scenery, VkFormat colorFormat,
                       VkFormat depthFormat, std::span<const VkImageView> shadowMaps,

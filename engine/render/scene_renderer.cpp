@@ -17,13 +17,19 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
     : ctx_(ctx), options_(options) {
   const Lighting& l = options_.lighting;
   const std::uint32_t size = l.shadows ? std::clamp<std::uint32_t>(l.shadowMapSize, 256, 8192) : 1;
-  std::vector<VkImageView> views;
-  for (std::uint32_t i = 0; i < framesInFlight; ++i) {
-    shadowMaps_.emplace_back(ctx, VkExtent2D{size, size}, kDepthFormat,
-                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                             VK_IMAGE_ASPECT_DEPTH_BIT);
-    views.push_back(shadowMaps_.back().view());
-  }
+  shadowMap_ = gpu::Image(ctx, VkExtent2D{size, size}, kDepthFormat,
+                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                          VK_IMAGE_ASPECT_DEPTH_BIT);
+  // (The attachment usage only because DEPTH_STENCIL_READ_ONLY_OPTIMAL requires it.)
+  shadowPassImage_ = gpu::Image(ctx, VkExtent2D{1, 1}, kDepthFormat,
+                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                VK_IMAGE_ASPECT_DEPTH_BIT);
+  ctx.submitAndWait([&](VkCommandBuffer cb) {  // never written: only its layout matters
+    gpu::imageBarrier(cb, shadowPassImage_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  });
+  const std::vector<VkImageView> views(framesInFlight, shadowMap_.view());
   // Depth comparison with linear filtering: 2x2 percentage-closer filtering.
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
@@ -36,6 +42,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   if (l.shadows) {  // without, the crowd's shaders sample nothing (the scenery's find it lit)
     co.shadowMaps = views;
     co.shadowSampler = shadowSampler_;
+    co.shadowPassImage = shadowPassImage_.view();
   }
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
@@ -47,8 +54,9 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   // Scenery no character's shadow can reach skips the lookup; the margin holds the normal
   // offset and the 2x2 filter (4 texels in clip units). Without shadows none looks up.
   if (!l.shadows) casters.clear();
-  environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(shadowMaps_[0].extent().width));
+  environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(size));
   drawShadows_.assign(framesInFlight, false);
+  shadowParts_.resize(framesInFlight);
   layers_.resize(framesInFlight);
 }
 
@@ -86,7 +94,7 @@ void SceneRenderer::fitShadow(std::span<const BoundingSphere> casters) {
   shadow_.eye = center - dir * (1000.0f * radius);
   shadow_.strength = options_.lighting.shadowStrength;
   const float depthRange = (vhi.z - vlo.z) + 2.0f;
-  const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMaps_[0].extent().width);
+  const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMap_.extent().width);
   shadow_.depthBias = 0.05f / depthRange;     // 5 cm
   shadow_.normalOffset = 1.5f * texel;
 }
@@ -95,6 +103,17 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
                            const SceneFrameSettings& frame) {
   drawShadows_[slot] = options_.lighting.shadows && frame.shadows;
   layers_[slot] = frame.layers;
+  // The half of the map this frame redraws, left and right in turn; the whole map when it holds
+  // no casters yet, or (cleared) when this frame draws none.
+  const VkExtent2D map = shadowMap_.extent();
+  VkRect2D& part = shadowParts_[slot];
+  part = {{0, 0}, map};
+  if (drawShadows_[slot] && shadowMapDrawn_) {
+    const std::uint32_t left = map.width / 2;
+    part = shadowTurn_++ % 2 ? VkRect2D{{std::int32_t(left), 0}, {map.width - left, map.height}}
+                             : VkRect2D{{0, 0}, {left, map.height}};
+  }
+  shadowMapDrawn_ = drawShadows_[slot];
   CrowdFrameSettings settings;
   settings.lod = options_.lod;
   settings.lighting = options_.lighting;
@@ -120,10 +139,15 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {
   crowd_->recordCompute(cb, slot);
-  // The shadow pass. This slot's map was last sampled by the colour pass of the frame N slots
-  // ago: those reads finish before the clear (the layout change from UNDEFINED discards it).
-  const gpu::Image& map = shadowMaps_[slot];
-  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+  // The shadow pass. The map was last sampled by the previous frame's colour pass: those reads
+  // finish before this frame clears and redraws its part. Redrawing half, the other half's depths
+  // are kept (the layout changes from the sampled one); redrawing the whole map, UNDEFINED
+  // discards it.
+  const gpu::Image& map = shadowMap_;
+  const VkRect2D& part = shadowParts_[slot];
+  const bool whole = part.extent.width == map.extent().width;
+  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                    whole ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
@@ -135,15 +159,14 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, map.extent()};
+  ri.renderArea = part;  // the clear and the draws stay inside it
   ri.layerCount = 1;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cb, &ri);
   if (drawShadows_[slot] && crowd_->shadows()) {
     const VkViewport viewport{0.0f, 0.0f, float(map.extent().width), float(map.extent().height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, map.extent()};
     vkCmdSetViewport(cb, 0, 1, &viewport);
-    vkCmdSetScissor(cb, 0, 1, &scissor);
+    vkCmdSetScissor(cb, 0, 1, &part);
     crowd_->recordShadow(cb, slot, layers_[slot].shadowCasters);
   }
   vkCmdEndRendering(cb);

@@ -1,7 +1,9 @@
 // A crowd scene's frame, as an application embeds it: the GPU crowd (render/crowd_renderer.h),
 // the static scenery it stands on with a sky (render/environment_renderer.h), and the sun's
 // shadow map, into which the crowd is drawn from the light with the same skinned poses as the
-// colour pass. Per frame:
+// colour pass. One map serves every frame in flight; each frame redraws one half of it, in turn
+// (the other half keeps the previous frame's casters: their shadows are at most one frame old),
+// so the shadow pass rasterizes half of the casters' triangles. Per frame:
 //
 //   update(slot, camera, extent)      constants (CPU)
 //   recordBeforeRendering(cb, slot)   crowd compute passes, then the shadow pass
@@ -80,7 +82,14 @@ class SceneRenderer {
   CrowdShadow shadow_;
   std::vector<bool> drawShadows_;  // per slot: this frame draws the shadow map
   std::vector<SceneLayers> layers_;  // per slot: what this frame draws
-  std::vector<gpu::Image> shadowMaps_;  // per frame in flight (1x1 without shadows)
+  gpu::Image shadowMap_;  // 1x1 without shadows
+  // What the shadow pass's sets hold where the colour pass's hold the map (CrowdRenderOptions).
+  gpu::Image shadowPassImage_;
+  // Per slot: the part of the map its frame redraws, VkRect2D in texels (the whole map, cleared,
+  // when it holds no casters yet or the frame draws no shadows).
+  std::vector<VkRect2D> shadowParts_;
+  bool shadowMapDrawn_ = false;  // both halves hold casters
+  std::uint64_t shadowTurn_ = 0;  // which half the next frame redraws
   VkSampler shadowSampler_ = VK_NULL_HANDLE;
   std::unique_ptr<CrowdRenderer> crowd_;
   std::unique_ptr<EnvironmentRenderer> environment_;
