@@ -403,9 +403,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
   // `shadowMap`: binding 10, sampled by the colour pass. The shadow pass's sets hold an image
   // there too though their pipelines never read it (lavapipe dereferences every image in a bound
-  // set): options_.shadowPassImage or another slot's map, because binding the map being drawn
-  // makes llvmpipe recompile its shaders every frame (measured: a fifth to a quarter of the CPU
-  // time).
+  // set): options_.shadowPassImage, because binding the map being drawn makes llvmpipe recompile
+  // its shaders every frame (measured: a fifth to a quarter of the CPU time).
   auto graphicsSets = [&](const Buffer& frame, VkImageView shadowMap, VkDescriptorSet* draw,
                           VkDescriptorSet* drawSkinned, VkDescriptorSet* impostor) {
     *draw = allocate(draw_.setLayout);
@@ -453,9 +452,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     if (shadows()) {
       shadowFrames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                  MemoryDomain::kUpload);
-      const VkImageView held = options_.shadowPassImage ? options_.shadowPassImage
-                                                        : options_.shadowMaps[(i + 1) % framesInFlight];
-      graphicsSets(shadowFrames_.back(), held, &s.shadowDraw, &s.shadowSkinned, &s.shadowImpostor);
+      assert(options_.shadowPassImage);
+      graphicsSets(shadowFrames_.back(), options_.shadowPassImage, &s.shadowDraw, &s.shadowSkinned,
+                   &s.shadowImpostor);
     }
     sets_.push_back(s);
   }

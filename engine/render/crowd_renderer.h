@@ -50,9 +50,9 @@ struct CrowdRenderOptions {
   // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
   std::vector<VkImageView> shadowMaps;
   VkSampler shadowSampler = VK_NULL_HANDLE;
-  // What the shadow pass's own sets hold at the shadow map's binding (never read): any depth image
-  // in DEPTH_STENCIL_READ_ONLY_OPTIMAL other than the map being drawn (binding that one makes
-  // llvmpipe recompile its shaders every frame). Null: the next slot's map (the maps must differ).
+  // What the shadow pass's own sets hold at the shadow map's binding (never read; required with
+  // shadow maps): any depth image in DEPTH_STENCIL_READ_ONLY_OPTIMAL other than the map being
+  // drawn (binding that one makes llvmpipe recompile its shaders every frame).
   VkImageView shadowPassImage = VK_NULL_HANDLE;
 };
 
