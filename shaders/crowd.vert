@@ -43,8 +43,8 @@ void main() {
   const vec4 world = placement * vec4(p, 1.0);
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;
-  outColor = unpackUnorm4x8(v.joints.z).rgb * inst.tint.rgb;
   // The draw list holds options.z entries per bucket (archetype * VANTAGE_MAX_LODS + lod).
-  if (frame.options.w != 0u) outColor = lodColor((uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
+  outColor = lodColorOr(unpackUnorm4x8(v.joints.z).rgb * inst.tint.rgb,
+                        (uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
   gl_Position = frame.viewProj * world;
 }

@@ -42,6 +42,6 @@ void main() {
   const vec2 lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), row / rows) + inset;
   const vec2 hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), (row + 1.0) / rows) - inset;
   outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
-  outTint = frame.options.w != 0u ? encodeSrgb(lodColor(2u)) : unpackUnorm4x8(q.tile.y).rgb;
+  outTint = mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

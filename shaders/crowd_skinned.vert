@@ -20,7 +20,6 @@ void main() {
   const CrowdSkinnedGpu v = skinned[s.info.z + uint(gl_VertexIndex)];
   outWorldPos = v.position.xyz;
   outNormal = v.normal.xyz;
-  outColor = unpackUnorm4x8(floatBitsToUint(v.position.w)).rgb;
-  if (frame.options.w != 0u) outColor = lodColor(s.info.y % VANTAGE_MAX_LODS);  // y: the bucket
+  outColor = lodColorOr(unpackUnorm4x8(floatBitsToUint(v.position.w)).rgb, s.info.y % VANTAGE_MAX_LODS);  // y: the bucket
   gl_Position = frame.viewProj * vec4(v.position.xyz, 1.0);
 }

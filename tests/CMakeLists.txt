@@ -42,6 +42,12 @@ set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation
                      PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
 vantage_add_test(vantage_scene_tests SOURCES scene_test.cpp DEPENDS vantage_io vantage_crowd LABELS cpu)
+# The shader lint's own inputs: shaders it must flag and shaders it must pass.
+vantage_add_shaders(TARGET vantage_lint_shaders NAMESPACE vantage::lint_shaders
+                    INCLUDE ${PROJECT_SOURCE_DIR}/shaders/include
+                    SOURCES shaders/lint_uniform_branch.vert shaders/lint_clean_branch.vert)
+vantage_add_test(vantage_shader_lint_tests SOURCES shader_lint_test.cpp
+                 DEPENDS vantage_shaders vantage_lint_shaders LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_wave_tests SOURCES wave_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)

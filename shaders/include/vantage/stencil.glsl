@@ -110,11 +110,13 @@ void barycentricWeights(CrowdArchetypeGpu arch, LocalCamera cam, inout StencilGp
 }
 
 // The archetype's r and weighting mode, or the viewer's for every archetype (frame.options.y).
+// Selects, not branches on the uniform alone (docs/SHADERS.md).
 void applyViewerStencil(inout CrowdArchetypeGpu arch) {
-  if (frame.options.y == 0u) return;
-  arch.stencil.x = clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL));
+  const bool viewer = frame.options.y != 0u;
   const uint mode = frame.options.y >> 8;
-  if (mode != VANTAGE_WEIGHTS_BARYCENTRIC || arch.counts.w > 0u) arch.stencil.y = mode;  // needs a hull
+  const bool hull = any(bvec2(mode != VANTAGE_WEIGHTS_BARYCENTRIC, arch.counts.w > 0u));  // barycentric needs one
+  arch.stencil.x = mix(arch.stencil.x, clamp(frame.options.y & 0xFFu, 1u, uint(VANTAGE_MAX_STENCIL)), viewer);
+  arch.stencil.y = mix(arch.stencil.y, mode, viewer && hull);
 }
 
 void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
