@@ -4,6 +4,7 @@ vantage_add_shaders(
   SOURCES skin.comp mesh.vert mesh.frag crowd_cull.comp crowd_map.comp crowd_finalize.comp crowd_blend.comp
           crowd.vert crowd.frag copy.comp crowd_skin.comp crowd_skinned.vert
           crowd_impostor.vert crowd_impostor.frag crowd_impostor_depth.frag crowd_shadowed.frag
+          crowd_impostor_point.vert crowd_impostor_point.frag crowd_impostor_point_depth.frag
           environment.vert environment.frag)
 add_library(Vantage::shaders ALIAS vantage_shaders)
 # The header shared by C++ and GLSL (buffer layouts).

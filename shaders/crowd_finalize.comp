@@ -12,10 +12,15 @@ layout(std430, set = 0, binding = 1) readonly buffer Buckets { DrawCommandGpu bu
 layout(std430, set = 0, binding = 2) writeonly buffer Draws { DrawCommandGpu draws[]; };
 layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawCommandGpu impostorDraws[]; };
+layout(std430, set = 0, binding = 5) writeonly buffer PointDraws { DrawCommandGpu pointDraws[]; };
 
 void main() {
-  uint n = 0u, m = 0u;
+  uint n = 0u, m = 0u, p = 0u;
   for (uint b = 0u; b < frame.counts.y; ++b) {
+    if (b % VANTAGE_MAX_LODS == frame.options.x && buckets[b].firstIndex != 0u) {
+      const uint points = buckets[b].firstIndex;
+      pointDraws[p++] = DrawCommandGpu(points, 1u, buckets[b].firstInstance + frame.options.z - points, 0, 0u);
+    }
     if (buckets[b].instanceCount == 0u) continue;
     if (b % VANTAGE_MAX_LODS == frame.options.x) {
       // One non-instanced draw of a quad (4 vertices, 6 indices) per character: lavapipe pays
@@ -27,7 +32,7 @@ void main() {
       draws[n++] = buckets[b];
     }
   }
-  counters.drawCount = uvec4(n, m, 0u, 0u);
+  counters.drawCount = uvec4(n, m, p, 0u);
   const uint groups = (counters.visible.z + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
   // One group per character, spread over y past the 65,535 groups a dimension guarantees.

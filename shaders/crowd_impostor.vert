@@ -14,6 +14,7 @@ layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
 
+#include "vantage/impostor.glsl"
 #include "vantage/lod_colors.glsl"
 #include "vantage/srgb.glsl"
 
@@ -23,24 +24,14 @@ void main() {
   const ImpostorQuadGpu q = quads[entry.y];
   const vec3 center = q.center.xyz;
   const vec3 toCamera = frame.cameraPosition.xyz - center;
-  // The yaw bin: where the camera is, seen from the character (character space faces +Z).
-  // Straight above the character the yaw is undefined: any bin will do, keep it defined.
-  const float yaw = abs(toCamera.x) + abs(toCamera.z) > 1e-6 ? atan(toCamera.x, toCamera.z) - q.center.w : 0.0;
-  const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
-                            float(VANTAGE_IMPOSTOR_YAW_BINS)));
 
   const vec2 corners[4] = vec2[4](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
   const vec2 c = corners[uint(gl_VertexIndex) % 4u];
   vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
   right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
   const vec3 world = center + c.x * q.size.x * right + vec3(0.0, c.y * q.size.y, 0.0);
-  // Half a texel inside the tile, so linear filtering never reaches the neighbouring tile.
-  const vec2 atlasSize = vec2(textureSize(atlasForSize, 0));
-  const float rows = atlasSize.y / atlasSize.x * float(VANTAGE_IMPOSTOR_YAW_BINS);
-  const vec2 inset = vec2(0.5) / atlasSize;
-  const float row = float(q.tile.x);
-  const vec2 lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), row / rows) + inset;
-  const vec2 hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), (row + 1.0) / rows) - inset;
+  vec2 lo, hi;
+  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), lo, hi);
   outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
   outTint = mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
   gl_Position = frame.viewProj * vec4(world, 1.0);

@@ -35,6 +35,19 @@ layout(push_constant) uniform Push { CrowdCullPush push; };
 #include "vantage/srgb.glsl"
 #include "vantage/stencil.glsl"
 
+// A far character at most lodPixels.w tall whose square lies wholly in view is drawn as one point
+// sprite (crowd_impostor_point.vert): a point outside the view is dropped whole, so one crossing
+// the view's edge stays a quad.
+bool impostorAsPoint(ImpostorQuadGpu q) {
+  const vec4 c = frame.viewProj * vec4(q.center.xyz, 1.0);
+  const float extent = max(q.size.x, q.size.y);  // the square's side (world), as the vertex shader's
+  const vec4 t = frame.viewProj * vec4(q.center.xyz + vec3(0.0, 0.5 * extent, 0.0), 1.0);
+  const float side = 2.0 * abs(t.y / t.w - c.y / c.w) + 4.0 / frame.viewport.y;  // NDC (y), a pixel spare
+  const vec2 margin = vec2(side * frame.viewport.y / frame.viewport.x, side);     // the whole side
+  return c.w > 0.0 && t.w > 0.0 && side * 0.5 * frame.viewport.y <= frame.lodPixels.w &&
+         all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
+}
+
 void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
@@ -79,6 +92,11 @@ void main() {
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
+  if (impostor && impostorAsPoint(quads[slot])) {  // from the back of the bucket's list
+    const uint k = atomicAdd(buckets[bucket].firstIndex, 1u);
+    drawList[bucket * push.bucketCapacity + push.bucketCapacity - 1u - k] = uvec2(index, slot);
+    return;
+  }
   const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);
   drawList[bucket * push.bucketCapacity + k] = uvec2(index, slot);
 }

@@ -235,8 +235,10 @@ TEST_P(GpuCulling, ConservativeAgainstTheFrustum) {
   EXPECT_EQ(cpu, GetParam().visible);
   EXPECT_EQ(rb.counters.visible.x, GetParam().visible ? 1u : 0u);
   EXPECT_EQ(rb.states[0].info.y != VANTAGE_NONE, GetParam().visible);
-  // Empty buckets are dropped: one record (mesh or impostor) when visible, none otherwise.
-  EXPECT_EQ(rb.counters.drawCount.x + rb.counters.drawCount.y, GetParam().visible ? 1u : 0u);
+  // Empty buckets are dropped: one record (mesh, impostor quads or impostor points) when
+  // visible, none otherwise.
+  EXPECT_EQ(rb.counters.drawCount.x + rb.counters.drawCount.y + rb.counters.drawCount.z,
+            GetParam().visible ? 1u : 0u);
 }
 
 // Bound radius of the humanoid archetype is ~2.5: "outside" cases clear the planes by more.

@@ -166,6 +166,49 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
         << "camera at " << c.position.x << "," << c.position.y << "," << c.position.z;
 }
 
+TEST_F(SceneRender, FarCharactersAsPointSpritesLookAsQuadsDoEvenAtTheEdges) {
+  // Far characters a few pixels tall become point sprites; those whose square crosses the view's
+  // edge stay quads (a point whose centre leaves the view is dropped whole). From across the
+  // stadium, at the test's small size, most of the crowd is tiny, and the view cuts through it.
+  const StandView view;
+  const Scene& scene = view.scene;
+  GlobalCamera camera = scene.camera(0.0f);
+  camera.position = {0.0f, 6.0f, 20.0f};
+  camera.lookAt = {0.0f, 8.0f, -30.0f};
+  std::vector<std::uint8_t> frames[2];
+  std::uint32_t pointRecords[2];
+  for (int i = 0; i < 2; ++i) {
+    render::SceneRenderOptions options = view.options;
+    options.crowd.pointSpritePixels = i == 0 ? 0.0f : 24.0f;
+    render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
+                                   render::kDepthFormat, 1, options);
+    renderScene(*ctx_, renderer, camera);  // both halves of the shadow map hold this frame's casters
+    frames[i] = renderScene(*ctx_, renderer, camera);
+    pointRecords[i] = renderer.crowd().readBack().counters.drawCount.z;
+  }
+  EXPECT_EQ(pointRecords[0], 0u);
+  EXPECT_GT(pointRecords[1], 0u);
+  // Filtering differs a little (a point's texels are sampled without the quad's perspective), so
+  // compare coverage: pixels far apart in colour, over the frame and in its edge columns.
+  auto differs = [&](std::size_t x, std::size_t y) {
+    const std::size_t i = 4 * (y * kSize.width + x);
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(frames[0][i + c]) - int(frames[1][i + c])));
+    return worst > 40;
+  };
+  std::size_t all = 0, edges = 0;
+  for (std::size_t y = 0; y < kSize.height; ++y)
+    for (std::size_t x = 0; x < kSize.width; ++x) {
+      const bool d = differs(x, y);
+      all += d;
+      edges += d && (x < 3 || x + 3 >= kSize.width);
+    }
+  const double pixels = double(kSize.width) * kSize.height;
+  // Measured: 0.9 % of the frame, none of the edge columns (points dropped at the edges: 2.5 %).
+  EXPECT_LT(double(all) / pixels, 0.03);
+  EXPECT_LT(double(edges) / (6.0 * kSize.height), 0.01);
+}
+
 TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
   // Each frame redraws one half of the shadow map with the characters its camera sees. Renderers
   // that first look at the sky (no characters: no casters), then twice at a stand, show the

@@ -307,6 +307,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   // Crowd draw records start each (archetype, LOD) bucket at its own firstInstance.
   use.features.drawIndirectFirstInstance = VK_TRUE;
   use.features.samplerAnisotropy = have.features.samplerAnisotropy;
+  use.features.largePoints = have.features.largePoints;  // far characters as point sprites
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -184,7 +184,8 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
-  for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_})
+  for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
+                       impostorPoints_})
     vkDestroyPipeline(ctx_.device(), p, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_, &impostor_})
@@ -210,7 +211,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const StaticData::Lod& l = d.lods[b];
     // Vertex-shader skinning pulls source vertices (absolute index); the compute path's draw
     // reads each character's skinned copy (index local to the level).
-    bucketTemplate_.push_back({l.indexCount, 0u, l.firstIndex,
+    const bool impostorLevel = options_.impostors && b % VANTAGE_MAX_LODS == 2u;  // firstIndex: points
+    bucketTemplate_.push_back({l.indexCount, 0u, impostorLevel ? 0u : l.firstIndex,
                                compute ? 0 : std::int32_t(l.firstVertex), b * capacity});
     bucketInfo.push_back({glm::uvec4(l.firstVertex, l.vertexCount, 0, 0)});
     lodMeshes_.push_back({l.firstVertex, l.vertexCount, l.firstIndex, l.indexCount});
@@ -218,6 +220,9 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   bucketInfo_ = gpu::uploadBuffer<gpu::CrowdBucketGpu>(ctx_, bucketInfo, kStorage);
   if (options_.impostors) {
     atlas_ = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx_, crowd));
+    // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
+    const float largest = ctx_.limits().pointSizeRange[1];
+    pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage);
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -275,6 +280,9 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   impostorDraws_ = Buffer(ctx_, recordBytes,
                           kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                           MemoryDomain::kDevice);
+  pointDraws_ = Buffer(ctx_, recordBytes,
+                       kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       MemoryDomain::kDevice);
   drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage,
                      MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
@@ -309,7 +317,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
-  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}},
+  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}, {5, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -367,6 +375,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.fragment = shaders::crowd_impostor_frag;
   desc.layout = impostor_.layout;
   impostor_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  desc.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  desc.vertex = shaders::crowd_impostor_point_vert;
+  desc.fragment = shaders::crowd_impostor_point_frag;
+  impostorPoints_ = gpu::createGraphicsPipeline(dev, desc);
 
   if (!shadows()) return;
   // Into the shadow map: depth only, the meshes without a fragment shader (an empty one makes
@@ -384,6 +396,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   depth.fragment = shaders::crowd_impostor_depth_frag;
   depth.layout = impostor_.layout;
   shadowImpostor_ = gpu::createGraphicsPipeline(dev, depth);
+  depth.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  depth.vertex = shaders::crowd_impostor_point_vert;
+  depth.fragment = shaders::crowd_impostor_point_depth_frag;
+  shadowImpostorPoints_ = gpu::createGraphicsPipeline(dev, depth);
 }
 
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
@@ -441,7 +457,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
         .ssbo(impostorRows_).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
-        .write(dev);
+        .ssbo(pointDraws_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
         .ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_).ssbo(blendList_).write(dev);
@@ -469,9 +485,10 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.cameraLookAt = glm::vec4(camera.lookAt, std::tan(glm::radians(camera.fovYDegrees) * 0.5f));
   const Frustum frustum = frustumFromViewProj(f.viewProj);
   for (int i = 0; i < 6; ++i) f.frustum[i] = frustum.planes[std::size_t(i)];
-  f.waveCenter = glm::vec4(crowd_.waveCenter, float(viewport.height));
+  f.waveCenter = glm::vec4(crowd_.waveCenter, 0.0f);
+  f.viewport = glm::vec4(float(viewport.width), float(viewport.height), 0.0f, 0.0f);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
-  f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, 0.0f);
+  f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, pointSpritePixels_);
   f.counts = glm::uvec4(instanceCount_, bucketCount_, paletteStride_, settings.cull ? 1u : 0u);
   const Lighting& l = settings.lighting;
   f.lightDirection = glm::vec4(glm::normalize(l.direction), 0.0f);
@@ -490,6 +507,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
     // and the impostors face cameraPosition).
     gpu::CrowdFrameGpu light = f;
     light.viewProj = sh.viewProj;
+    light.viewport = glm::vec4(sh.mapSize, 0.0f, 0.0f);
     light.cameraPosition = glm::vec4(sh.eye, camera.time);
     std::memcpy(shadowFrames_[slot].mapped(), &light, sizeof light);
   }
@@ -591,7 +609,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 }
 
 void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
-                                  VkDescriptorSet meshSet, VkPipeline impostor,
+                                  VkDescriptorSet meshSet, VkPipeline impostor, VkPipeline points,
                                   VkDescriptorSet impostorSet, CrowdParts parts) {
   if (parts.meshes) {
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh);
@@ -611,6 +629,10 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
     vkCmdDrawIndexedIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
                                   offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
                                   bucketCount_, sizeof(gpu::DrawCommandGpu));
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
+    vkCmdDrawIndirectCount(cb, pointDraws_.handle(), 0, counters_.handle(),
+                           offsetof(gpu::CrowdCountersGpu, drawCount) + 2 * sizeof(std::uint32_t),
+                           bucketCount_, sizeof(gpu::DrawCommandGpu));
   }
 }
 
@@ -618,10 +640,10 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skin
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)  // vertices are skinned already
     recordRecords(cb, drawSkinned_.pipeline, drawSkinned_.layout, s.drawSkinned, impostor_.pipeline,
-                  s.impostor, parts);
+                  impostorPoints_, s.impostor, parts);
   else
     recordRecords(cb, skinned ? draw_.pipeline : passThrough_, draw_.layout, s.draw,
-                  impostor_.pipeline, s.impostor, parts);
+                  impostor_.pipeline, impostorPoints_, s.impostor, parts);
   if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
     stamp(cb, timestamps_, 5 * slot + 4);
     timestampsOpen_[slot] = false;
@@ -634,9 +656,10 @@ void CrowdRenderer::recordShadow(VkCommandBuffer cb, std::uint32_t slot, CrowdPa
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)
     recordRecords(cb, shadowSkinned_, drawSkinned_.layout, s.shadowSkinned, shadowImpostor_,
-                  s.shadowImpostor, parts);
+                  shadowImpostorPoints_, s.shadowImpostor, parts);
   else
-    recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, s.shadowImpostor, parts);
+    recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, shadowImpostorPoints_,
+                  s.shadowImpostor, parts);
 }
 
 bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
@@ -675,7 +698,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &impostorInfo_, &impostorRows_, &impostorQuads_,
+                          &impostorDraws_, &pointDraws_, &impostorInfo_, &impostorRows_, &impostorQuads_,
                           &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;

@@ -45,6 +45,10 @@ struct CrowdRenderOptions {
   // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
+  // Impostors at most this many pixels tall whose square lies wholly in view are drawn as one
+  // point sprite each (one vertex instead of a quad's four and two triangles: -5 ms at 100,000
+  // characters on lavapipe). 0, or a device without large points: quads only.
+  float pointSpritePixels = 24.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
   // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
@@ -64,6 +68,7 @@ struct CrowdShadow {
   float strength = 0.0f;     // 0: unshadowed
   float depthBias = 0.0f;    // in shadow-map depth units
   float normalOffset = 0.0f; // world units
+  glm::vec2 mapSize{1.0f};   // the shadow map's width and height (pixels)
 };
 
 struct CrowdFrameSettings {
@@ -181,7 +186,7 @@ class CrowdRenderer {
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
-      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, impostorInfo_, impostorRows_,
+      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, impostorInfo_, impostorRows_,
       impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -195,12 +200,14 @@ class CrowdRenderer {
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;
+  float pointSpritePixels_ = 0.0f;  // options_.pointSpritePixels as the device allows
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
   VkPipeline map_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
   VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
   // Depth-only, into the shadow map: draw_'s, drawSkinned_'s and impostor_'s layouts.
   VkPipeline shadowDraw_ = VK_NULL_HANDLE, shadowSkinned_ = VK_NULL_HANDLE,
-             shadowImpostor_ = VK_NULL_HANDLE;
+             shadowImpostor_ = VK_NULL_HANDLE, shadowImpostorPoints_ = VK_NULL_HANDLE;
+  VkPipeline impostorPoints_ = VK_NULL_HANDLE;  // impostor_'s layout: far characters as points
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
     VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned, impostor;
@@ -209,8 +216,8 @@ class CrowdRenderer {
   };
   std::vector<Sets> sets_;
   void recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
-                     VkDescriptorSet meshSet, VkPipeline impostor, VkDescriptorSet impostorSet,
-                     CrowdParts parts);
+                     VkDescriptorSet meshSet, VkPipeline impostor, VkPipeline points,
+                     VkDescriptorSet impostorSet, CrowdParts parts);
 };
 
 }  // namespace vantage::render

@@ -97,6 +97,7 @@ void SceneRenderer::fitShadow(std::span<const BoundingSphere> casters) {
   const float texel = std::max(vhi.x - vlo.x, vhi.y - vlo.y) / float(shadowMap_.extent().width);
   shadow_.depthBias = 0.05f / depthRange;     // 5 cm
   shadow_.normalOffset = 1.5f * texel;
+  shadow_.mapSize = glm::vec2(shadowMap_.extent().width, shadowMap_.extent().height);
 }
 
 void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,

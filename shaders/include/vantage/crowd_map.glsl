@@ -5,7 +5,7 @@
 float projectedRadius(vec3 center, float radius) {
   const float d = length(center - frame.cameraPosition.xyz);
   if (d <= radius) return 1e9;
-  return radius / (d * frame.cameraLookAt.w) * 0.5 * frame.waveCenter.w;
+  return radius / (d * frame.cameraLookAt.w) * 0.5 * frame.viewport.y;
 }
 
 uint lodLevel(float px, float factor, uint last) {

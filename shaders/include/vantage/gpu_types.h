@@ -197,7 +197,10 @@ struct StencilGpu {
 };
 VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
 
-// VkDrawIndexedIndirectCommand, as the GPU writes it.
+// VkDrawIndexedIndirectCommand, as the GPU writes it. In the map pass's per-bucket records of the
+// impostor level, firstIndex counts the characters drawn as point sprites: they fill the
+// bucket's draw-list entries from the end, the quads from the start. The point records
+// finalize writes are VkDrawIndirectCommands in the first four fields.
 struct DrawCommandGpu {
   uint indexCount;
   uint instanceCount;
@@ -212,7 +215,8 @@ struct CrowdCountersGpu {
   uvec4 visible;         // x visible characters (= slots used), y skinned vertices used,
                          // z characters with a mesh (the blend list's length)
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
-  uvec4 drawCount;       // x non-empty mesh records, y non-empty impostor records (draw counts)
+  uvec4 drawCount;       // x non-empty mesh records, y impostor quad records, z impostor point
+                         // records (draw counts)
   uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character
   uvec4 dispatchMap;     // VkDispatchIndirectCommand for the map pass (reset to (0, 1, 1))
 };
@@ -223,9 +227,10 @@ struct CrowdFrameGpu {
   vec4 cameraPosition;  // xyz, w runtime t
   vec4 cameraLookAt;    // xyz, w tan(fovY / 2)
   vec4 frustum[6];      // planes, inside: dot(xyz, p) + w >= 0
-  vec4 waveCenter;      // xyz, w viewport height (pixels)
+  vec4 waveCenter;      // xyz
   vec4 wave;            // x azimuth of the look-at around the wave centre
-  vec4 lodPixels;       // x, y thresholds of levels 0 and 1, z hysteresis fraction
+  vec4 lodPixels;       // x, y thresholds of levels 0 and 1, z hysteresis fraction, w the
+                        // tallest impostor drawn as a point sprite (pixels; 0: none)
   uvec4 counts;         // x instances, y draw buckets, z palette stride (max entries), w cull on
   vec4 lightDirection;  // as FrameUniforms
   vec4 lightColor;
@@ -236,8 +241,9 @@ struct CrowdFrameGpu {
                         // w 1: colour by LOD
   mat4 lightViewProj;   // world -> the sun's shadow map (uv = ndc.xy / 2 + 1/2, depth = ndc.z)
   vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units)
+  vec4 viewport;        // x, y this pass's viewport size (pixels)
 };
-VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 416);
+VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 432);
 
 // Static scenery (the stands, the pitch): per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {
