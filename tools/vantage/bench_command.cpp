@@ -144,6 +144,7 @@ struct BenchScene {
   std::vector<Archetype> archetypes;
   std::function<Status(Crowd&, std::uint32_t)> layout;  // places `count` instances
   std::function<GlobalCamera(float)> camera;
+  float pathSeconds = 0.0f;  // one loop of the camera path (0: the camera has none)
   const Character* stadium = nullptr;  // drawn with the crowd when set
   Lighting lighting;
   LodThresholds lod;
@@ -172,7 +173,12 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
   const glm::vec4 sky(0.42f, 0.50f, 0.60f, 1.0f);  // the clear; the sky pass paints over it
-  float t = 0.0f;
+  // Frames advance the scene 1/30 s each, as a 30 fps playback would; the measured frames of a
+  // scene with a camera path are spread evenly over one loop of it (consecutive frames once
+  // there are as many as the loop holds), so that a short run stands for the whole path, not
+  // for its first seconds.
+  constexpr float kFrameStep = 1.0f / 30.0f;
+  float t = 0.0f, step = kFrameStep;
   std::vector<render::CrowdRenderer::PassTimes> passes;
   bool copyPixels = false;
   render::SceneFrameSettings frameSettings;
@@ -181,7 +187,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
     if (renderer.passTimes(slot.index, &p)) passes.push_back(p);  // that slot's previous frame
     const GlobalCamera cam = scene.camera(t);
     sceneRenderer.update(slot.index, cam, extent, frameSettings);
-    t += 1.0f / 30.0f;
+    t += step;
     sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
     targets[slot.index]->begin(slot.cmd, sky);
     sceneRenderer.recordDraw(slot.cmd, slot.index);
@@ -198,7 +204,12 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   }
   runFrames(ring, o, crowdFrame, 0, true);
   passes.clear();
+  if (scene.pathSeconds > 0.0f && o.runSeconds == 0.0) {
+    t = 0.0f;
+    step = std::max(kFrameStep, scene.pathSeconds / float(o.frames + ring.size() + 1));
+  }
   r.frameMs = runFrames(ring, o, crowdFrame, o.frames, false);
+  step = kFrameStep;
   r.medianMs = percentile(r.frameMs, 0.5);
   r.p95Ms = percentile(r.frameMs, 0.95);
   for (const auto& p : passes) {
@@ -235,14 +246,18 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
     });
     BenchOptions round = o;
     round.runSeconds = 0.0;
+    // Every variant of a round draws the same frames; the rounds start along the camera path.
     const std::uint32_t perRound = std::max(6u, o.frames / 6);
     std::vector<std::vector<double>> times(variants.size());
-    for (int k = 0; k < 6; ++k)
+    for (int k = 0; k < 6; ++k) {
+      const float start = scene.pathSeconds > 0.0f ? scene.pathSeconds * float(k) / 6.0f : t;
       for (std::size_t v = 0; v < variants.size(); ++v) {
+        t = start;
         frameSettings.layers = variants[v].second;
         const auto ms = runFrames(ring, round, crowdFrame, perRound, false);
         times[v].insert(times[v].end(), ms.begin(), ms.end());
       }
+    }
     frameSettings.layers = {};
     for (std::size_t v = 0; v < variants.size(); ++v)
       r.layerFrameMs.emplace_back(variants[v].first, percentile(times[v], 0.5));
@@ -330,6 +345,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
       return Ok{};
     };
     scene.camera = [sc](float t) { return sc->camera(std::fmod(t, std::max(sc->duration(), 1e-3f))); };
+    scene.pathSeconds = sc->duration();
     if (sc->hasStadium) scene.stadium = &sc->stadium;
     scene.lighting = sc->lighting;
     scene.lod = sc->lod;
