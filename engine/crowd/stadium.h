@@ -17,7 +17,10 @@ struct StadiumOptions {
   float rowDepth = 1.0f;   // tread depth (metres)
   float rowRise = 0.5f;    // riser height
   float seatWidth = 0.8f;  // spacing along a row
-  std::uint32_t segments = 128;  // around the oval
+  // Around the oval. 64 keeps the chords within 8 cm of the oval at 70 m (20 cm at 170 m) and
+  // halves the stands' triangles of 128 (-1.5 to -2 ms a frame on lavapipe, whose vertex stage
+  // runs on one thread).
+  std::uint32_t segments = 64;
 };
 
 Status validateStadium(const StadiumOptions& options);

@@ -687,7 +687,9 @@ CrowdRenderer::FrameCounts CrowdRenderer::frameCounts(std::uint32_t slot) {
   for (std::uint32_t b = 0; b < bucketCount_; ++b) {
     gpu::DrawCommandGpu d;
     std::memcpy(&d, bytes + sizeof c + b * sizeof d, sizeof d);
-    out.perBucket[b] = d.instanceCount;
+    // The impostor level's records count the characters drawn as point sprites in firstIndex.
+    const bool impostorLevel = atlas_ && b % VANTAGE_MAX_LODS == 2u;
+    out.perBucket[b] = d.instanceCount + (impostorLevel ? d.firstIndex : 0u);
   }
   return out;
 }

@@ -155,7 +155,7 @@ PY
     # panel, a click on the stands that picks a character (Embree), validation on.
     scene=$(dirname "$assets")/mexican_wave/scene.json
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 640x360 --frames 20 \
-      --resize-at 8 --click 400,140 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null ||
+      --resize-at 8 --click 400,150 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null ||
       fail "exit code $?"
     grep -qE 'presented 20 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
       fail "no swapchain recreation after resize"
