@@ -793,6 +793,9 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
   r.impostorDraws.resize(std::min(r.counters.drawCount.y, bucketCount_));
   if (!r.impostorDraws.empty())
     copy(impostorDraws_, r.impostorDraws.size() * sizeof(gpu::DrawCommandGpu), r.impostorDraws.data());
+  r.pointDraws.resize(std::min(r.counters.drawCount.z, bucketCount_));
+  if (!r.pointDraws.empty())
+    copy(pointDraws_, r.pointDraws.size() * sizeof(gpu::DrawCommandGpu), r.pointDraws.data());
   return r;
 }
 

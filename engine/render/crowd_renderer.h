@@ -136,6 +136,8 @@ class CrowdRenderer {
     std::vector<glm::mat4> palettes;             // per visible slot * paletteStride()
     std::vector<gpu::DrawCommandGpu> draws;      // the compacted mesh records (counters.drawCount.x)
     std::vector<gpu::DrawCommandGpu> impostorDraws;  // impostor records (drawCount.y)
+    // Point-sprite impostor records (drawCount.z): VkDrawIndirectCommands in the first fields.
+    std::vector<gpu::DrawCommandGpu> pointDraws;
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
     std::vector<gpu::ImpostorQuadGpu> impostorQuads;  // per visible slot (impostor slots only)

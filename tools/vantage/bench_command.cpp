@@ -51,6 +51,7 @@ struct BenchResult {
   render::CrowdRenderer::PassTimes passes;
   std::uint32_t visible = 0;
   std::uint64_t triangles = 0;
+  std::uint64_t pointSprites = 0;  // far characters drawn as one point each (not in triangles)
   double memoryMb = 0, naiveMs = 0, ceilingMs = 0, blendGBps = 0, copyGBps = 0;
   double otherSkinningMs = 0;  // median frame with the other skinning mode, same scene
   // --layers: median frame with each part left out ("all": nothing left out), same run.
@@ -264,6 +265,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t c
   }
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
   for (const auto& d : rb.impostorDraws) r.triangles += d.indexCount / 3;
+  for (const auto& d : rb.pointDraws) r.pointSprites += d.indexCount;  // vertexCount
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
   if (!o.png.empty() && count == o.counts.back()) {  // one more frame, read back
     copyPixels = true;
@@ -401,9 +403,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
         benchOne(gpu, scene, count, *options, nullptr, processStart,
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
-    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, "
-                 "cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, %.1f MB, naive %.1f ms",
+    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, %llu point "
+                 "sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, %.1f MB, naive %.1f ms",
                  r.characters, r.medianMs, r.p95Ms, r.visible, (unsigned long long)r.triangles,
+                 (unsigned long long)r.pointSprites,
                  r.passes.cull, r.passes.finalize, r.passes.blend, r.passes.draw, r.memoryMb, r.naiveMs);
   }
 
@@ -427,6 +430,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["compute_skinning_frame_ms"] = r.otherSkinningMs;  // "skin once", same scene and frames
     j["visible"] = r.visible;
     j["triangles"] = r.triangles;
+    j["point_sprites"] = r.pointSprites;
     j["gpu_memory_mb"] = r.memoryMb;
     j["naive_frame_ms"] = r.naiveMs;
     j["speedup_vs_naive"] = r.medianMs > 0 && r.naiveMs > 0 ? r.naiveMs / r.medianMs : 0.0;
