@@ -27,7 +27,7 @@ void main() {
   // is a gather (and every store dear). The world bound against the six planes (conservative);
   // a culled instance stores nothing unless it just left the view.
   const vec4 bound = instances[index].bound;
-  // Culling off (counts.w 0) folds into the test, not a branch of its own (docs/SHADERS.md).
+  // Culling off (counts.w 0) folds into the test, not a branch of its own (docs/OVERVIEW.md, shaders/).
   bool visible = true;
   for (int p = 0; p < 6; ++p)
     if (dot(frame.frustum[p].xyz, bound.xyz) + frame.frustum[p].w < -bound.w && frame.counts.w != 0u) visible = false;

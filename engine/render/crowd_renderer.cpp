@@ -21,6 +21,8 @@ using gpu::MemoryDomain;
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// The level drawn as impostors (with an atlas): CrowdFrameGpu.options.x.
+constexpr std::uint32_t kImpostorLevel = 2;
 
 std::uint32_t packColor(const glm::vec4& c) {
   auto u8 = [](float v) { return std::uint32_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
@@ -211,7 +213,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const StaticData::Lod& l = d.lods[b];
     // Vertex-shader skinning pulls source vertices (absolute index); the compute path's draw
     // reads each character's skinned copy (index local to the level).
-    const bool impostorLevel = options_.impostors && b % VANTAGE_MAX_LODS == 2u;  // firstIndex: points
+    // The impostor level's firstIndex counts its point sprites (gpu_types.h, DrawCommandGpu).
+    const bool impostorLevel = options_.impostors && b % VANTAGE_MAX_LODS == kImpostorLevel;
     bucketTemplate_.push_back({l.indexCount, 0u, impostorLevel ? 0u : l.firstIndex,
                                compute ? 0 : std::int32_t(l.firstVertex), b * capacity});
     bucketInfo.push_back({glm::uvec4(l.firstVertex, l.vertexCount, 0, 0)});
@@ -497,7 +500,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.skyColor = glm::vec4(l.sky, 0.0f);
   const std::uint32_t stencil =
       settings.stencil ? std::clamp(settings.stencil->r, 1u, 255u) | std::uint32_t(settings.stencil->mode) << 8 : 0u;
-  f.options = glm::uvec4(atlas_ ? 2u : VANTAGE_NONE, stencil, std::max(instanceCount_, 1u),
+  f.options = glm::uvec4(atlas_ ? kImpostorLevel : VANTAGE_NONE, stencil, std::max(instanceCount_, 1u),
                          settings.lodColors ? 1u : 0u);
   if (shadows()) {
     const CrowdShadow& sh = settings.shadow;
@@ -688,7 +691,7 @@ CrowdRenderer::FrameCounts CrowdRenderer::frameCounts(std::uint32_t slot) {
     gpu::DrawCommandGpu d;
     std::memcpy(&d, bytes + sizeof c + b * sizeof d, sizeof d);
     // The impostor level's records count the characters drawn as point sprites in firstIndex.
-    const bool impostorLevel = atlas_ && b % VANTAGE_MAX_LODS == 2u;
+    const bool impostorLevel = atlas_ && b % VANTAGE_MAX_LODS == kImpostorLevel;
     out.perBucket[b] = d.instanceCount + (impostorLevel ? d.firstIndex : 0u);
   }
   return out;

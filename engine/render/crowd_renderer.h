@@ -46,8 +46,8 @@ struct CrowdRenderOptions {
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
   // Impostors at most this many pixels tall whose square lies wholly in view are drawn as one
-  // point sprite each (one vertex instead of a quad's four and two triangles: -5 ms at 100,000
-  // characters on lavapipe). 0, or a device without large points: quads only.
+  // point sprite each (one vertex instead of a quad's four and two triangles: -2 to -5 ms at
+  // 100,000 characters on lavapipe). 0, or a device without large points: quads only.
   float pointSpritePixels = 24.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison

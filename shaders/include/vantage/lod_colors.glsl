@@ -5,7 +5,7 @@ vec3 lodColor(uint lod) {
 }
 
 // `color`, or the LOD colour while the viewer shows levels. Needs: frame (CrowdFrameGpu).
-// A select, never a branch: shaders must not branch on uniform values alone (docs/SHADERS.md).
+// A select, never a branch: shaders must not branch on uniform values alone (docs/OVERVIEW.md, shaders/).
 vec3 lodColorOr(vec3 color, uint lod) {
   return mix(color, lodColor(lod), bvec3(frame.options.w != 0u));
 }

@@ -110,7 +110,7 @@ void barycentricWeights(CrowdArchetypeGpu arch, LocalCamera cam, inout StencilGp
 }
 
 // The archetype's r and weighting mode, or the viewer's for every archetype (frame.options.y).
-// Selects, not branches on the uniform alone (docs/SHADERS.md).
+// Selects, not branches on the uniform alone (docs/OVERVIEW.md, shaders/).
 void applyViewerStencil(inout CrowdArchetypeGpu arch) {
   const bool viewer = frame.options.y != 0u;
   const uint mode = frame.options.y >> 8;
