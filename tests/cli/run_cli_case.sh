@@ -91,7 +91,7 @@ assert d["device"] and d["driver"] and "lp_num_threads" in d and d["startup_ms"]
 assert d["input"].endswith("two_lookats_2.json") and d["shadows"] is False  # the grid: no stands
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
-              "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
+              "point_sprites", "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
               "blend_fraction_of_copy_bandwidth", "frame_times_ms"]:
         assert k in r, k
     assert set(r["gpu_ms"]) == {"cull", "finalize", "blend", "draw"}
