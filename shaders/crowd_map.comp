@@ -66,6 +66,7 @@ void main() {
   states[index].info = uvec4(lod, slot, 1u, 0u);
 
   const bool impostor = lod == frame.options.x;
+  bool point = false;  // an impostor drawn as a point sprite
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
     const uint pose = nearestKeyPose(arch, cam);
     stencils[slot].header = uvec4(0u, index, pose, 0u);
@@ -78,6 +79,7 @@ void main() {
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instances[index].tint.rgb), 1.0)), 0u, 0u);
     quads[slot] = q;
+    point = impostorAsPoint(q);
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;
   }
@@ -92,7 +94,7 @@ void main() {
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
-  if (impostor && impostorAsPoint(quads[slot])) {  // from the back of the bucket's list
+  if (point) {  // from the back of the bucket's list
     const uint k = atomicAdd(buckets[bucket].firstIndex, 1u);
     drawList[bucket * push.bucketCapacity + push.bucketCapacity - 1u - k] = uvec2(index, slot);
     return;

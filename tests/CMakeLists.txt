@@ -45,7 +45,8 @@ vantage_add_test(vantage_scene_tests SOURCES scene_test.cpp DEPENDS vantage_io v
 # The shader lint's own inputs: shaders it must flag and shaders it must pass.
 vantage_add_shaders(TARGET vantage_lint_shaders NAMESPACE vantage::lint_shaders
                     INCLUDE ${PROJECT_SOURCE_DIR}/shaders/include
-                    SOURCES shaders/lint_uniform_branch.vert shaders/lint_clean_branch.vert)
+                    SOURCES shaders/lint_uniform_branch.vert shaders/lint_clean_branch.vert
+                            shaders/lint_writeonly_read.comp)
 vantage_add_test(vantage_shader_lint_tests SOURCES shader_lint_test.cpp
                  DEPENDS vantage_shaders vantage_lint_shaders LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)

@@ -1,4 +1,6 @@
-// Shaders must not branch on uniform values alone. lavapipe (Mesa 22.3) "inlines" such values:
+// Two rules for every shader, checked on its embedded SPIR-V.
+//
+// 1. No branch on uniform values alone. lavapipe (Mesa 22.3) "inlines" such values:
 // when an `if`, a `switch` or a stored value depends only on uniform-buffer or push-constant
 // data, it recompiles the shader with those values as constants at every pipeline bind, with no
 // cache of its own (the disk cache only shortens the compile). Two such branches on the viewer's
@@ -10,6 +12,10 @@
 // variables whose every store is such a value. (lavapipe also inlines loop bounds compared with
 // an induction variable; those are allowed here: a uniform bound that does not halve the shader
 // is inlined once, not at every bind.)
+//
+// 2. No read of a writeonly buffer. glslang lets one through when the buffer's element is passed
+// to a function by value (the map pass once read back the impostor quad it had just written):
+// the SPIR-V then loads a NonReadable block, undefined on real GPUs and silently fine on lavapipe.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -25,12 +31,48 @@
 namespace {
 
 enum Op : std::uint32_t {
-  kOpExtInst = 12, kOpConstantTrue = 41, kOpSpecConstantOp = 52, kOpVariable = 59, kOpLoad = 61,
+  kOpExtInst = 12, kOpTypePointer = 32, kOpConstantTrue = 41, kOpSpecConstantOp = 52, kOpVariable = 59,
+  kOpLoad = 61, kOpDecorate = 71, kOpMemberDecorate = 72,
   kOpStore = 62, kOpAccessChain = 65, kOpInBoundsAccessChain = 66, kOpVectorShuffle = 79,
   kOpCompositeConstruct = 80, kOpCompositeExtract = 81, kOpCompositeInsert = 82, kOpCopyObject = 83,
   kOpBranchConditional = 250, kOpSwitch = 251,
 };
 enum StorageClass : std::uint32_t { kUniform = 2, kPushConstant = 9 };
+constexpr std::uint32_t kNonReadable = 25;  // decoration
+
+// Calls f(opcode, operands) for every instruction of a SPIR-V module.
+template <class F>
+void forEachInstruction(std::span<const std::uint32_t> words, F&& f) {
+  for (std::size_t i = 5; i < words.size();) {
+    const std::uint32_t count = words[i] >> 16, op = words[i] & 0xFFFFu;
+    if (count == 0 || i + count > words.size()) break;
+    f(op, words.subspan(i + 1, count - 1));
+    i += count;
+  }
+}
+
+// The loads whose pointer leads into a NonReadable (writeonly) variable or block.
+int writeonlyReads(std::span<const std::uint32_t> words) {
+  std::unordered_set<std::uint32_t> nonReadable;          // decorated ids (variables, block types)
+  std::unordered_map<std::uint32_t, std::uint32_t> pointee, variableType, base;
+  std::vector<std::uint32_t> loads;                        // their pointers
+  forEachInstruction(words, [&](std::uint32_t op, std::span<const std::uint32_t> w) {
+    if (op == kOpDecorate && w.size() >= 2 && w[1] == kNonReadable) nonReadable.insert(w[0]);
+    if (op == kOpMemberDecorate && w.size() >= 3 && w[2] == kNonReadable) nonReadable.insert(w[0]);
+    if (op == kOpTypePointer) pointee[w[0]] = w[2];
+    if (op == kOpVariable) variableType[w[1]] = w[0];
+    if (op == kOpAccessChain || op == kOpInBoundsAccessChain) base[w[1]] = w[2];
+    if (op == kOpLoad) loads.push_back(w[2]);
+  });
+  int n = 0;
+  for (std::uint32_t pointer : loads) {
+    while (base.contains(pointer)) pointer = base[pointer];
+    const auto type = variableType.find(pointer);
+    if (type == variableType.end()) continue;
+    n += nonReadable.contains(pointer) || nonReadable.contains(pointee[type->second]);
+  }
+  return n;
+}
 
 // Conversions, arithmetic, relational, logical and bit operations: a result type, a result id,
 // then only id operands. Everything else that has a result (image reads, atomics, buffer sizes,
@@ -48,12 +90,7 @@ struct Def {
 class UniformBranchLint {
  public:
   explicit UniformBranchLint(std::span<const std::uint32_t> words) {
-    for (std::size_t i = 5; i < words.size();) {
-      const std::uint32_t count = words[i] >> 16, op = words[i] & 0xFFFFu;
-      if (count == 0 || i + count > words.size()) break;
-      read(op, words.subspan(i + 1, count - 1));
-      i += count;
-    }
+    forEachInstruction(words, [this](std::uint32_t op, std::span<const std::uint32_t> w) { read(op, w); });
   }
 
   // The branches and switches whose condition or selector depends on uniform values alone.
@@ -189,6 +226,16 @@ TEST(ShaderLint, NoEngineShaderBranchesOnUniformValuesAlone) {
   for (const auto& shader : vantage::shaders::all)
     EXPECT_EQ(UniformBranchLint(shader.words).uniformBranches(), 0)
         << shader.file << ": a branch on uniform values alone (lavapipe recompiles it at every bind)";
+}
+
+TEST(ShaderLint, FindsAReadOfAWriteonlyBuffer) {
+  EXPECT_EQ(writeonlyReads(vantage::lint_shaders::lint_writeonly_read_comp), 1);
+  EXPECT_EQ(writeonlyReads(vantage::lint_shaders::lint_clean_branch_vert), 0);  // a readonly buffer
+}
+
+TEST(ShaderLint, NoEngineShaderReadsAWriteonlyBuffer) {
+  for (const auto& shader : vantage::shaders::all)
+    EXPECT_EQ(writeonlyReads(shader.words), 0) << shader.file << ": reads a writeonly buffer";
 }
 
 }  // namespace
