@@ -35,7 +35,8 @@ void main() {
   counters.drawCount = uvec4(n, m, p, 0u);
   const uint groups = (counters.visible.z + VANTAGE_CROWD_GROUP_SIZE - 1u) / VANTAGE_CROWD_GROUP_SIZE;
   counters.dispatchBlend = uvec4(groups, 1u, 1u, 0u);
-  // One group per character, spread over y past the 65,535 groups a dimension guarantees.
-  const uint v = counters.visible.x;
+  // One group per character with a mesh, spread over y past the 65,535 groups a dimension
+  // guarantees.
+  const uint v = counters.visible.z;
   counters.dispatchSkin = uvec4(min(v, 65535u), (v + 65534u) / 65535u, 1u, 0u);
 }

@@ -1,7 +1,9 @@
 #version 460
-// "Skin once": one work group per visible character skins its level's vertices with its palette
-// and places them in world space, so the vertex shader (crowd_skinned.vert) only transforms.
-// On lavapipe compute runs on every core while vertex shading runs on one.
+// "Skin once": one work group per character with a mesh (the blend list) skins its level's
+// vertices with its palette and places them in world space, so the vertex shader
+// (crowd_skinned.vert) only transforms. On lavapipe compute runs on every core while vertex
+// shading runs on one; and a group per visible character, most of them impostors with nothing to
+// skin, cost more than the skinning (an empty group is not free).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -15,10 +17,12 @@ layout(std430, set = 0, binding = 4) readonly buffer BucketInfo { CrowdBucketGpu
 layout(std430, set = 0, binding = 5) readonly buffer Slots { CrowdSlotGpu slots[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 7) writeonly buffer Skinned { CrowdSkinnedGpu skinned[]; };
+layout(std430, set = 0, binding = 8) readonly buffer BlendList { uint blendList[]; };  // visible slots with a mesh
 
 void main() {
-  const uint slot = gl_WorkGroupID.y * 65535u + gl_WorkGroupID.x;
-  if (slot >= counters.visible.x) return;
+  const uint entry = gl_WorkGroupID.y * 65535u + gl_WorkGroupID.x;
+  if (entry >= counters.visible.z) return;
+  const uint slot = blendList[entry];
   const CrowdSlotGpu s = slots[slot];
   if (s.info.z == VANTAGE_NONE) return;  // no room in the output: not drawn
   const InstanceGpu inst = instances[s.info.x];

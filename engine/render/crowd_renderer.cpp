@@ -329,7 +329,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           0, shaders::crowd_blend_comp);
   compute(skin_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
-           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}},
+           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}},
           0, shaders::crowd_skin_comp);
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
   constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -465,7 +465,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
         .ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_).ssbo(blendList_).write(dev);
     gpu::DescriptorWriter{s.skin}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
-        .ssbo(slots_).ssbo(counters_).ssbo(skinned_).write(dev);
+        .ssbo(slots_).ssbo(counters_).ssbo(skinned_).ssbo(blendList_).write(dev);
     graphicsSets(frame, shadows() ? options_.shadowMaps[i] : VK_NULL_HANDLE, &s.draw, &s.drawSkinned,
                  &s.impostor);
     if (shadows()) {

@@ -217,7 +217,7 @@ struct CrowdCountersGpu {
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
   uvec4 drawCount;       // x non-empty mesh records, y impostor quad records, z impostor point
                          // records (draw counts)
-  uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per character
+  uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per blend-list entry
   uvec4 dispatchMap;     // VkDispatchIndirectCommand for the map pass (reset to (0, 1, 1))
 };
 VANTAGE_CHECK_LAYOUT(CrowdCountersGpu, 80);
