@@ -18,9 +18,9 @@
 // the SPIR-V then loads a NonReadable block, undefined on real GPUs and silently fine on lavapipe.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
-#include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -31,10 +31,10 @@
 namespace {
 
 enum Op : std::uint32_t {
-  kOpExtInst = 12, kOpTypePointer = 32, kOpConstantTrue = 41, kOpSpecConstantOp = 52, kOpVariable = 59,
-  kOpLoad = 61, kOpDecorate = 71, kOpMemberDecorate = 72,
-  kOpStore = 62, kOpAccessChain = 65, kOpInBoundsAccessChain = 66, kOpVectorShuffle = 79,
-  kOpCompositeConstruct = 80, kOpCompositeExtract = 81, kOpCompositeInsert = 82, kOpCopyObject = 83,
+  kOpExtInst = 12, kOpTypePointer = 32, kOpConstantTrue = 41, kOpSpecConstantOp = 52,
+  kOpVariable = 59, kOpLoad = 61, kOpStore = 62, kOpAccessChain = 65, kOpInBoundsAccessChain = 66,
+  kOpDecorate = 71, kOpMemberDecorate = 72, kOpVectorShuffle = 79, kOpCompositeConstruct = 80,
+  kOpCompositeExtract = 81, kOpCompositeInsert = 82, kOpCopyObject = 83,
   kOpBranchConditional = 250, kOpSwitch = 251,
 };
 enum StorageClass : std::uint32_t { kUniform = 2, kPushConstant = 9 };
