@@ -14,9 +14,9 @@ layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
 
-#include "vantage/impostor.glsl"
 #include "vantage/lod_colors.glsl"
 #include "vantage/srgb.glsl"
+#include "vantage/impostor.glsl"
 
 void main() {
   // Four corners per character (two indexed triangles), the bucket's characters in one instance.
@@ -27,12 +27,11 @@ void main() {
 
   const vec2 corners[4] = vec2[4](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
   const vec2 c = corners[uint(gl_VertexIndex) % 4u];
-  vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
-  right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
+  const vec3 right = impostorRight(toCamera);
   const vec3 world = center + c.x * q.size.x * right + vec3(0.0, c.y * q.size.y, 0.0);
   vec2 lo, hi;
   impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), lo, hi);
   outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
-  outTint = mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
+  outTint = impostorTint(q);
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

@@ -3,6 +3,7 @@
 // crowd_impostor.frag; the rest of the square and the tile's empty texels are cut out.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
+#include "vantage/impostor_point.glsl"
 #include "vantage/srgb.glsl"
 
 layout(set = 0, binding = 3) uniform sampler2D atlas;
@@ -13,8 +14,8 @@ layout(location = 2) flat in vec3 inTint;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const vec2 local = (gl_PointCoord - 0.5) * inScale + 0.5;  // in the quad: 0..1, v down
-  const vec4 texel = texture(atlas, mix(inTile.xy, inTile.zw, clamp(local, 0.0, 1.0)));
-  if (texel.a < 0.5 || any(notEqual(local, clamp(local, 0.0, 1.0)))) discard;
+  bool inside;
+  const vec4 texel = pointSpriteTexel(atlas, inTile, inScale, inside);
+  if (texel.a < 0.5 || !inside) discard;
   outColor = vec4(targetColorFromSrgb(texel.rgb * inTint), 1.0);
 }

@@ -15,17 +15,16 @@ layout(location = 0) flat out vec4 outTile;   // the tile's uv corners: lo.xy, h
 layout(location = 1) flat out vec2 outScale;  // the square's side over the quad's width, height
 layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 
-#include "vantage/impostor.glsl"
 #include "vantage/lod_colors.glsl"
 #include "vantage/srgb.glsl"
+#include "vantage/impostor.glsl"
 
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list.
   const ImpostorQuadGpu q = quads[drawList[gl_VertexIndex].y];
   const vec3 center = q.center.xyz;
   const vec3 toCamera = frame.cameraPosition.xyz - center;
-  vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
-  right = length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
+  const vec3 right = impostorRight(toCamera);
   const vec4 c = frame.viewProj * vec4(center, 1.0);
   const vec4 r = frame.viewProj * vec4(center + 0.5 * q.size.x * right, 1.0);
   const vec4 t = frame.viewProj * vec4(center + vec3(0.0, 0.5 * q.size.y, 0.0), 1.0);
@@ -37,6 +36,6 @@ void main() {
   vec2 lo, hi;
   impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), lo, hi);
   outTile = vec4(lo, hi);
-  outTint = mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
+  outTint = impostorTint(q);
   gl_Position = c;
 }
