@@ -1,7 +1,7 @@
 #version 460
 // Far characters: a camera-facing quad (rotating about +Y) textured with the atlas tile of the
-// character's nearest key pose seen from the nearest of VANTAGE_IMPOSTOR_YAW_BINS directions,
-// so a crest of arms-up spectators still reads from the far end of the stadium. Culling placed
+// character's nearest key pose seen from the nearest of VANTAGE_IMPOSTOR_YAW_BINS directions, cut
+// to the part of the tile the character covers, so a crest of arms-up spectators still reads from the far end of the stadium. Culling placed
 // the quad (ImpostorQuadGpu); here it only turns towards this pass's camera (or the sun).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
@@ -10,6 +10,7 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Quads { ImpostorQuadGpu quads[]; };
 layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
+layout(std430, set = 0, binding = 4) readonly buffer Tiles { ImpostorTileGpu tiles[]; };
 
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
@@ -22,16 +23,16 @@ void main() {
   // Four corners per character (two indexed triangles), the bucket's characters in one instance.
   const uvec2 entry = drawList[uint(gl_VertexIndex) / 4u];
   const ImpostorQuadGpu q = quads[entry.y];
-  const vec3 center = q.center.xyz;
-  const vec3 toCamera = frame.cameraPosition.xyz - center;
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
 
-  const vec2 corners[4] = vec2[4](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(0.5, 0.5), vec2(-0.5, 0.5));
-  const vec2 c = corners[uint(gl_VertexIndex) % 4u];
-  const vec3 right = impostorRight(toCamera);
-  const vec3 world = center + c.x * q.size.x * right + vec3(0.0, c.y * q.size.y, 0.0);
+  const vec2 corners[4] = vec2[4](vec2(0.0, 1.0), vec2(1.0, 1.0), vec2(1.0, 0.0), vec2(0.0, 0.0));
+  const vec2 corner = corners[uint(gl_VertexIndex) % 4u];  // x right, y down
+  vec4 rect;
   vec2 lo, hi;
-  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), lo, hi);
-  outUv = mix(lo, hi, vec2(c.x + 0.5, 0.5 - c.y));
+  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
+  // The quad spans the part of the frame the tile covers.
+  const vec3 world = impostorPoint(q, impostorRight(toCamera), mix(rect.xy, rect.zw, corner));
+  outUv = mix(lo, hi, corner);
   outTint = impostorTint(q);
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

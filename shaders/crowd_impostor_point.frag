@@ -14,8 +14,9 @@ layout(location = 2) flat in vec3 inTint;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  bool inside;
-  const vec4 texel = pointSpriteTexel(atlas, inTile, inScale, inside);
-  if (texel.a < 0.5 || !inside) discard;
+  vec2 uv;
+  if (!pointSpriteUv(inTile, inScale, uv)) discard;
+  const vec4 texel = texture(atlas, uv);
+  if (texel.a < 0.5) discard;
   outColor = vec4(targetColorFromSrgb(texel.rgb * inTint), 1.0);
 }

@@ -2,7 +2,7 @@
 // Far characters a few pixels tall (crowd_map.comp chose them, their square wholly in view): one
 // point sprite each instead of a quad's two triangles, as wide as the quad's larger side; the
 // fragment shader places the quad's tile in the square and cuts the rest away. Same atlas tile,
-// tint and centre as crowd_impostor.vert.
+// covered part and tint as crowd_impostor.vert.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -10,6 +10,7 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Quads { ImpostorQuadGpu quads[]; };
 layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
+layout(std430, set = 0, binding = 4) readonly buffer Tiles { ImpostorTileGpu tiles[]; };
 
 layout(location = 0) flat out vec4 outTile;   // the tile's uv corners: lo.xy, hi.xy
 layout(location = 1) flat out vec2 outScale;  // the square's side over the quad's width, height
@@ -22,19 +23,22 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list.
   const ImpostorQuadGpu q = quads[drawList[gl_VertexIndex].y];
-  const vec3 center = q.center.xyz;
-  const vec3 toCamera = frame.cameraPosition.xyz - center;
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   const vec3 right = impostorRight(toCamera);
+  vec4 rect;
+  vec2 lo, hi;
+  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
+  // The square around the part of the frame the tile covers.
+  const vec3 center = impostorPoint(q, right, 0.5 * (rect.xy + rect.zw));
+  const vec2 size = (rect.zw - rect.xy) * q.size.xy;  // world
   const vec4 c = frame.viewProj * vec4(center, 1.0);
-  const vec4 r = frame.viewProj * vec4(center + 0.5 * q.size.x * right, 1.0);
-  const vec4 t = frame.viewProj * vec4(center + vec3(0.0, 0.5 * q.size.y, 0.0), 1.0);
+  const vec4 r = frame.viewProj * vec4(center + 0.5 * size.x * right, 1.0);
+  const vec4 t = frame.viewProj * vec4(center + vec3(0.0, 0.5 * size.y, 0.0), 1.0);
   const vec2 pixels = 0.5 * frame.viewport.xy;  // NDC -> pixels
   const vec2 halfSize = vec2(length((r.xy / r.w - c.xy / c.w) * pixels), length((t.xy / t.w - c.xy / c.w) * pixels));
   const float side = 2.0 * max(halfSize.x, halfSize.y) + 1.0;  // a pixel more: no gaps at the edges
   gl_PointSize = side;
   outScale = vec2(side) / max(2.0 * halfSize, vec2(1e-3));
-  vec2 lo, hi;
-  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), lo, hi);
   outTile = vec4(lo, hi);
   outTint = impostorTint(q);
   gl_Position = c;

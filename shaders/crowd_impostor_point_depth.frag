@@ -10,7 +10,6 @@ layout(location = 1) flat in vec2 inScale;
 layout(location = 2) flat in vec3 inTint;  // unused: the vertex shader is shared with the colour pass
 
 void main() {
-  bool inside;
-  const float alpha = pointSpriteTexel(atlas, inTile, inScale, inside).a;
-  if (alpha < 0.5 || !inside) discard;
+  vec2 uv;
+  if (!pointSpriteUv(inTile, inScale, uv) || texture(atlas, uv).a < 0.5) discard;
 }

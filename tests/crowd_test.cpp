@@ -281,6 +281,24 @@ TEST_F(GpuCrowd, CulledCharactersKeepTheirLocalCamera) {
   EXPECT_NE(second.states[0].directionDistance, first.states[0].directionDistance);  // followed
 }
 
+// An impostor quad spans the part of its tile that has any alpha: the bounding box of those
+// texels (as fractions of the tile), a faint edge texel included; an empty tile covers nothing.
+TEST(ImpostorAtlas, CoveredTileRectBoundsTheTexelsWithAnyAlpha) {
+  constexpr std::uint32_t kTile = 8, kStride = 3 * kTile * 4;  // a tile inside a wider atlas row
+  std::vector<std::uint8_t> pixels(kStride * kTile, 0);
+  const std::uint8_t* tile = &pixels[kTile * 4];  // the middle tile of three
+  EXPECT_EQ(render::coveredTileRect(tile, kStride, kTile), glm::vec4(0.5f));
+  auto alphaAt = [&](std::uint32_t x, std::uint32_t y, std::uint8_t a) { pixels[y * kStride + (kTile + x) * 4 + 3] = a; };
+  pixels[3] = 255;                        // the tile to the left: not this one's
+  pixels[kStride - 1] = 255;              // the tile to the right
+  alphaAt(2, 1, 255);
+  alphaAt(5, 6, 1);                       // barely covered still counts
+  pixels[(1 * kStride) + (kTile + 7) * 4] = 255;  // colour without alpha does not
+  EXPECT_EQ(render::coveredTileRect(tile, kStride, kTile), glm::vec4(2.0f, 1.0f, 6.0f, 7.0f) / float(kTile));
+  alphaAt(0, 7, 128);
+  EXPECT_EQ(render::coveredTileRect(tile, kStride, kTile), glm::vec4(0.0f, 1.0f, 6.0f, 8.0f) / float(kTile));
+}
+
 // Far characters: the key pose culling chose for each impostor is the CPU reference's
 // (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
 // character's placement.

@@ -1,9 +1,9 @@
 // A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
-// projects the character onto the scenery and nowhere else; a UNORM target (the shaders encode
-// sRGB) shows the frame an _SRGB target does; scenery out of view is skipped and the frame is
-// the same; the shadow map's halves, redrawn in turn, add up to the whole map; frames in flight
-// through the shadow pass, crowd,
-// scenery and sky have no hazards (synchronization validation).
+// projects the character onto the scenery and nowhere else; one-sided scenery is culled from
+// behind; a UNORM target (the shaders encode sRGB) shows the frame an _SRGB target does; scenery
+// out of view is skipped and the frame is the same; the shadow map's halves, redrawn in turn, add
+// up to the whole map; frames in flight through the shadow pass, crowd, scenery and sky have no
+// hazards (synchronization validation).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -109,6 +109,40 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   EXPECT_NEAR(luminanceAt(a, cam, sunny), luminanceAt(b, cam, sunny), 2.0f);
   // Far from the character the two frames agree too: no self-shadowing of the pitch.
   EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
+}
+
+// Scenery of a one-sided material (glTF's default) is culled from behind; a double-sided one is
+// drawn from both sides. From under the pitch: the sky where the pitch is one-sided, grass where
+// it is double-sided.
+TEST_F(SceneRender, SceneryBackFacesAreCulledUnlessItsMaterialIsDoubleSided) {
+  auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto archetype = makeArchetype(loaded->character, std::make_shared<const ViewSpace>(loaded->viewSpace),
+                                 loaded->stencil);
+  ASSERT_TRUE(archetype.ok()) << archetype.error().message;
+  Crowd crowd;
+  crowd.archetypes.push_back(*archetype);
+  crowd.instances.push_back(Instance{});
+  StadiumOptions so;
+  so.rows = 2;
+  const Character oneSided = buildStadium(so);
+  Character doubleSided = oneSided;
+  for (Material& m : doubleSided.materials) m.doubleSided = true;
+
+  GlobalCamera below;
+  below.position = {0.0f, -6.0f, 4.0f};
+  below.lookAt = {0.0f, 0.0f, 0.0f};
+  render::SceneRenderOptions options;
+  options.lighting.shadows = false;
+  auto frame = [&](const Character* scenery) {
+    render::SceneRenderer renderer(*ctx_, crowd, scenery, render::kOffscreenColorFormat, render::kDepthFormat,
+                                   1, options);
+    return renderScene(*ctx_, renderer, below);
+  };
+  const auto sky = frame(nullptr), culled = frame(&oneSided), drawn = frame(&doubleSided);
+  const glm::vec3 pitch(3.0f, 0.0f, 1.0f);  // clear of the character
+  EXPECT_NEAR(luminanceAt(culled, below, pitch), luminanceAt(sky, below, pitch), 1.0f);
+  EXPECT_LT(luminanceAt(drawn, below, pitch), 0.8f * luminanceAt(sky, below, pitch));
 }
 
 TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {

@@ -290,6 +290,26 @@ TEST(Stadium, PitchHasNoCracks) {
   EXPECT_EQ(open, 0u) << "edges used by one triangle inside the pitch";
 }
 
+// Every stands and pitch triangle winds counter-clockwise seen from the side its normals face
+// (glTF's front face, which the scenery pipeline keeps while it culls back faces).
+TEST(Stadium, TrianglesFaceTheirNormals) {
+  StadiumOptions so;
+  so.rows = 3;
+  const Character st = buildStadium(so);
+  std::size_t faces = 0;
+  for (const Primitive& prim : st.primitives)
+    for (std::uint32_t i = prim.firstIndex; i < prim.firstIndex + prim.indexCount; i += 3) {
+      const Vertex& a = st.vertices[st.indices[i]];
+      const glm::vec3 n = glm::cross(st.vertices[st.indices[i + 1]].position - a.position,
+                                     st.vertices[st.indices[i + 2]].position - a.position);
+      if (glm::length(n) < 1e-9f) continue;  // at the oval's tips: no area
+      EXPECT_GT(glm::dot(glm::normalize(n), a.normal), 0.5f) << "triangle " << i / 3;
+      ++faces;
+    }
+  EXPECT_GT(faces, 3u * 2u * so.segments);
+  EXPECT_FALSE(st.materials[0].doubleSided);
+}
+
 // The sun's orthographic clip space around a sphere of the scene (as render/scene_renderer.cpp).
 glm::mat4 sunClip(const glm::vec3& direction, const glm::vec3& center, float radius) {
   const glm::vec3 d = glm::normalize(direction);

@@ -110,8 +110,9 @@ Character buildStadium(const StadiumOptions& o) {
     }
     for (std::uint32_t s = 0; s < o.segments; ++s) {
       const std::uint32_t i = base + 2 * s;
-      // Winding: counter-clockwise seen from above (treads) or from the pitch (risers).
-      for (std::uint32_t k : {i, i + 2, i + 1, i + 1, i + 2, i + 3}) c.indices.push_back(k);
+      // Winding: counter-clockwise seen from above (treads) or from the pitch (risers), the side
+      // the normal faces (glTF's front face: the renderer culls the back of one-sided scenery).
+      for (std::uint32_t k : {i, i + 1, i + 2, i + 1, i + 3, i + 2}) c.indices.push_back(k);
     }
   };
   for (std::uint32_t r = 0; r < o.rows; ++r) {

@@ -228,8 +228,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage);
+    impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kStorage);
+    // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
+    // a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;
+    sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &atlasSampler_));
     std::vector<std::uint32_t> quads;
@@ -240,6 +243,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage, MemoryDomain::kDevice);
+    impostorTiles_ = Buffer(ctx_, sizeof(gpu::ImpostorTileGpu), kStorage, MemoryDomain::kDevice);
   }
   skinnedCapacity_ = !compute ? 0
                      : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
@@ -372,7 +376,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
 
   impostor_.device = dev;
   impostor_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSampler, kVs | kFs}});
+      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSampler, kVs | kFs}, {4, kSsbo, kVs}});
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -442,7 +446,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     if (!atlas_) return;
     *impostor = allocate(impostor_.setLayout);
     gpu::DescriptorWriter{*impostor}.ubo(frame).ssbo(drawList_).ssbo(impostorQuads_)
-        .sampled(atlasSampler_, atlas_->image.view()).write(dev);
+        .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorTiles_).write(dev);
   };
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -703,8 +707,8 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &impostorInfo_, &impostorRows_, &impostorQuads_,
-                          &quadIndices_})
+                          &impostorDraws_, &pointDraws_, &impostorInfo_, &impostorRows_, &impostorTiles_,
+                          &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})

@@ -189,7 +189,7 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
       blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, impostorInfo_, impostorRows_,
-      impostorQuads_;
+      impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;

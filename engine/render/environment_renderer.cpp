@@ -47,6 +47,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
       if (p.lod != 0) continue;
       for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
         indices.push_back(scenery->indices[i]);  // absolute
+      twoSided_.insert(twoSided_.end(), p.indexCount / 3, scenery->materials[p.material].doubleSided);
     }
   }
   indexCount_ = std::uint32_t(indices.size());
@@ -70,10 +71,12 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   desc.depthFormat = depthFormat;
   desc.cache = ctx.pipelineCache();
   const FragmentConstants fragment(colorFormat), unshadowed(colorFormat, true, false);
-  desc.fragmentSpecialization = fragment.info();
-  scenery_.pipeline = gpu::createGraphicsPipeline(dev, desc);
-  desc.fragmentSpecialization = unshadowed.info();
-  unshadowed_ = gpu::createGraphicsPipeline(dev, desc);
+  for (const bool shadowed : {false, true})
+    for (const bool twoSided : {false, true}) {
+      desc.fragmentSpecialization = shadowed ? fragment.info() : unshadowed.info();
+      desc.cullMode = twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+      pipelines_[shadowed][twoSided] = gpu::createGraphicsPipeline(dev, desc);
+    }
 
   const auto slots = std::uint32_t(shadowMaps.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
@@ -100,7 +103,8 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
 EnvironmentRenderer::~EnvironmentRenderer() {
   // The owner retires every frame that used these resources before destroying the renderer.
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  vkDestroyPipeline(ctx_.device(), unshadowed_, nullptr);
+  for (auto& byCulling : pipelines_)
+    for (VkPipeline p : byCulling) vkDestroyPipeline(ctx_.device(), p, nullptr);
   scenery_.destroy();
 }
 
@@ -114,11 +118,11 @@ void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrame
   draws.clear();
   for (const Chunk& c : chunks_) {
     if (cull && !sphereIntersectsFrustum(frustum, c.bound.center, c.bound.radius)) continue;
-    if (!draws.empty() && draws.back().shadowed == c.shadowed &&
+    if (!draws.empty() && draws.back().shadowed == c.shadowed && draws.back().twoSided == c.twoSided &&
         draws.back().firstIndex + draws.back().indexCount == c.firstIndex)
       draws.back().indexCount += c.indexCount;
     else
-      draws.push_back({c.firstIndex, c.indexCount, c.shadowed});
+      draws.push_back({c.firstIndex, c.indexCount, c.shadowed, c.twoSided});
   }
   const glm::mat4 inverseViewProj = glm::inverse(frame.viewProj);
   // Each band's colour is the sky's at the elevation of the ray through its middle row.
@@ -166,8 +170,12 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
     return at((c.x - boundsMin_.x) / extent.x) * kChunkGrid + at((c.z - boundsMin_.z) / extent.z);
   };
   constexpr std::uint32_t kCells = kChunkGrid * kChunkGrid;
-  std::vector<std::vector<std::size_t>> runs(2 * kCells);  // the shadowed cells, then the others
-  for (std::size_t t = 0; t < triangleCount; ++t) runs[(receives[t] ? 0 : kCells) + cell(t)].push_back(t);
+  // The cells of each pipeline: shadowed one-sided, shadowed two-sided, then the unshadowed.
+  std::vector<std::vector<std::size_t>> runs(4 * kCells);
+  for (std::size_t t = 0; t < triangleCount; ++t)
+    runs[((receives[t] ? 0 : 2) + (twoSided_[t] ? 1 : 0)) * kCells + cell(t)].push_back(t);
+  std::vector<bool> twoSided;
+  twoSided.reserve(triangleCount);
   std::vector<std::uint32_t> ordered;
   ordered.reserve(triangles_.size());
   chunks_.clear();
@@ -175,19 +183,23 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
     if (runs[r].empty()) continue;
     Chunk c;
     c.firstIndex = std::uint32_t(ordered.size());
-    c.shadowed = r < kCells;
+    c.shadowed = r < 2 * kCells;
+    c.twoSided = r / kCells % 2 == 1;
     glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (std::size_t t : runs[r])
+    for (std::size_t t : runs[r]) {
+      twoSided.push_back(c.twoSided);
       for (int k = 0; k < 3; ++k) {
         ordered.push_back(triangles_[3 * t + k]);
         lo = glm::min(lo, vertex(t, k));
         hi = glm::max(hi, vertex(t, k));
       }
+    }
     c.indexCount = std::uint32_t(ordered.size()) - c.firstIndex;
     c.bound = {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
     chunks_.push_back(c);
   }
   triangles_ = ordered;
+  twoSided_ = std::move(twoSided);
   if (ordered.empty()) ordered.resize(1);
   indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 }
@@ -206,7 +218,7 @@ void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) 
   VkPipeline bound = VK_NULL_HANDLE;
   for (const Draw& d : draws_[slot]) {
     // Out of every shadow's reach: the pipeline without the lookup.
-    const VkPipeline p = d.shadowed ? scenery_.pipeline : unshadowed_;
+    const VkPipeline p = pipelines_[d.shadowed][d.twoSided];
     if (p != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
     vkCmdDrawIndexed(cb, d.indexCount, 1, d.firstIndex, 0, 0);
   }

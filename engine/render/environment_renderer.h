@@ -5,7 +5,10 @@
 // nothing; the camera never rolls, so rows share an elevation). The scenery is cut into chunks (a
 // grid over the ground) and only the chunks in the camera's view are drawn: a stadium's stands
 // surround the camera, and lavapipe's one-threaded vertex stage shades and clips every triangle
-// it is given. Per frame in flight: the frame constants and the chunks drawn.
+// it is given. One-sided materials (glTF's default) are drawn with their back faces culled: a
+// stand's treads seen from below and its risers' backs cost lavapipe a pass over every 4x4 block
+// of pixels they cross even when the depth test rejects them all. Per frame in flight: the frame
+// constants and the chunks drawn.
 #pragma once
 
 #include <cstdint>
@@ -59,30 +62,32 @@ class EnvironmentRenderer {
  private:
   gpu::Context& ctx_;
   VkFormat colorFormat_;  // the sky's clear colours are stored as it says
-  // Orders the triangles by (looks up the shadow map, chunk) and uploads them; `receives[t]`:
-  // triangle t of triangles_ looks up the shadow map.
+  // Orders the triangles by (looks up the shadow map, two-sided, chunk) and uploads them;
+  // `receives[t]`: triangle t of triangles_ looks up the shadow map.
   void uploadChunks(const std::vector<bool>& receives);
 
   std::uint32_t indexCount_ = 0;
   std::vector<glm::vec3> positions_;    // world space, for splitShadowReceivers
   std::vector<std::uint32_t> triangles_;  // LOD 0 indices as uploaded
-  // A run of uploaded indices: one chunk's triangles that look up the shadow map or do not.
+  std::vector<bool> twoSided_;            // per triangle of triangles_: its material is double-sided
+  // A run of uploaded indices: one chunk's triangles drawn by one pipeline (those that look up the
+  // shadow map or do not, two-sided or not).
   struct Chunk {
     std::uint32_t firstIndex = 0, indexCount = 0;
-    bool shadowed = true;
+    bool shadowed = true, twoSided = false;
     BoundingSphere bound;  // around its triangles
   };
   std::vector<Chunk> chunks_;  // in upload order: the shadowed ones first
   struct Draw {
     std::uint32_t firstIndex, indexCount;
-    bool shadowed;
+    bool shadowed, twoSided;
   };
   std::vector<std::vector<Draw>> draws_;  // per slot: neighbouring chunks in view, merged
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;
   std::vector<gpu::Buffer> frames_;
-  gpu::PipelineSet scenery_;
-  VkPipeline unshadowed_ = VK_NULL_HANDLE;  // scenery_'s layout, no shadow lookup
+  gpu::PipelineSet scenery_;  // its layouts; the pipelines are these, all with its layout:
+  VkPipeline pipelines_[2][2] = {};  // [shadowed: looks up the shadow map][two-sided: no culling]
   struct SkyBand {
     VkClearRect rect;
     VkClearColorValue color;

@@ -39,6 +39,18 @@ gpu::ImpostorRowGpu tileFrame(const Character& c, const Pose& p) {
 
 }  // namespace
 
+glm::vec4 coveredTileRect(const std::uint8_t* tile, std::size_t stride, std::uint32_t tileSize) {
+  std::uint32_t x0 = tileSize, y0 = tileSize, x1 = 0, y1 = 0;  // texels [x0, x1) x [y0, y1)
+  for (std::uint32_t y = 0; y < tileSize; ++y)
+    for (std::uint32_t x = 0; x < tileSize; ++x)
+      if (tile[y * stride + x * 4 + 3] != 0) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x + 1);
+        y0 = std::min(y0, y), y1 = std::max(y1, y + 1);
+      }
+  if (x1 == 0) return glm::vec4(0.5f);
+  return glm::vec4(float(x0), float(y0), float(x1), float(y1)) / float(tileSize);
+}
+
 ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uint32_t tileSize) {
   ImpostorAtlas atlas;
   atlas.tileSize = tileSize;
@@ -91,6 +103,11 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
       }
     }
   }
+  for (std::uint32_t row = 0; row < atlas.rowCount; ++row)
+    for (std::uint32_t bin = 0; bin < atlas.columns; ++bin)
+      atlas.tiles.push_back({coveredTileRect(&pixels[(std::size_t{row} * tileSize * width + bin * tileSize) * 4],
+                                             std::size_t{width} * 4, tileSize)});
+  if (atlas.tiles.empty()) atlas.tiles.push_back({glm::vec4(0.5f)});  // no key poses: a buffer all the same
   // Sampled as stored: the impostor shader tints and writes encoded colour (vantage/srgb.glsl).
   atlas.image = gpu::uploadImageRgba8(ctx, width, height, pixels, VK_FORMAT_R8G8B8A8_UNORM);
   return atlas;

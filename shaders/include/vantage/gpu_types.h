@@ -283,6 +283,14 @@ struct ImpostorRowGpu {
 };
 VANTAGE_CHECK_LAYOUT(ImpostorRowGpu, 32);
 
+// One atlas tile (row * VANTAGE_IMPOSTOR_YAW_BINS + bin): the part of its row's frame that the
+// character covers from that side (the texels with any alpha), as fractions of the tile, x from
+// the left, y from the top. Quads and point sprites shrink to it: the rest would be cut out.
+struct ImpostorTileGpu {
+  vec4 rect;  // x0, y0, x1, y1 in [0, 1]; empty (x0 = x1) where the tile shows nothing
+};
+VANTAGE_CHECK_LAYOUT(ImpostorTileGpu, 16);
+
 // One visible far character's quad, written by the map pass at its visible slot (the vertex shader
 // of each pass only turns it towards its camera: on lavapipe the vertex stage is one thread).
 struct ImpostorQuadGpu {

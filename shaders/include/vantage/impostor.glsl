@@ -7,20 +7,28 @@ vec3 impostorRight(vec3 toCamera) {
   return length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
 }
 
-// The atlas tile that shows an impostor quad from a camera: the yaw bin of the direction the
-// camera is seen in from the character (character space faces +Z), the row of its key pose.
-// Needs: the atlas's size (texels).
-void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec2 lo, out vec2 hi) {
+// What shows an impostor quad from a camera: the atlas tile of the yaw bin the camera is seen in
+// from the character (character space faces +Z), in the row of its key pose, cut to the part the
+// character covers (ImpostorTileGpu). `rect`: that part in the quad's frame (x0, y0, x1, y1, y
+// down); lo, hi: its uv corners. Needs: tiles (ImpostorTileGpu[]), the atlas's size (texels).
+void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rect, out vec2 lo, out vec2 hi) {
   // Straight above the character the yaw is undefined: any bin will do, keep it defined.
   const float yaw = abs(toCamera.x) + abs(toCamera.z) > 1e-6 ? atan(toCamera.x, toCamera.z) - q.center.w : 0.0;
   const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
                             float(VANTAGE_IMPOSTOR_YAW_BINS)));
-  // Half a texel inside the tile, so linear filtering never reaches the neighbouring tile.
+  rect = tiles[q.tile.x * VANTAGE_IMPOSTOR_YAW_BINS + bin].rect;
   const float rows = atlasSize.y / atlasSize.x * float(VANTAGE_IMPOSTOR_YAW_BINS);
+  const vec2 tileLo = vec2(float(bin), float(q.tile.x)) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
+  const vec2 tileSize = vec2(1.0) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
+  // Half a texel inside the covered part, so no sample reaches the neighbouring tile.
   const vec2 inset = vec2(0.5) / atlasSize;
-  const float row = float(q.tile.x);
-  lo = vec2(float(bin) / float(VANTAGE_IMPOSTOR_YAW_BINS), row / rows) + inset;
-  hi = vec2(float(bin + 1u) / float(VANTAGE_IMPOSTOR_YAW_BINS), (row + 1.0) / rows) - inset;
+  lo = tileLo + rect.xy * tileSize + inset;
+  hi = tileLo + rect.zw * tileSize - inset;
+}
+
+// A point of the quad's frame (x along `right`, y down, both 0..1) in the world.
+vec3 impostorPoint(ImpostorQuadGpu q, vec3 right, vec2 f) {
+  return q.center.xyz + (f.x - 0.5) * q.size.x * right + vec3(0.0, (0.5 - f.y) * q.size.y, 0.0);
 }
 
 // The quad's tint, sRGB-encoded as the atlas; the LOD colour while the viewer shows levels.

@@ -1,7 +1,8 @@
 // A far character's point sprite (crowd_impostor_point.vert): the quad's part of the square gets
-// its tile; `inside` is false for the rest of the square, which the fragment shaders cut away.
-vec4 pointSpriteTexel(sampler2D atlas, vec4 tile, vec2 scale, out bool inside) {
+// its tile. False for the rest of the square: the fragment shaders cut it away before they fetch
+// a texel (lavapipe skips the fetch for a block of pixels wholly cut away).
+bool pointSpriteUv(vec4 tile, vec2 scale, out vec2 uv) {
   const vec2 local = (gl_PointCoord - 0.5) * scale + 0.5;  // in the quad: 0..1, v down
-  inside = all(equal(local, clamp(local, 0.0, 1.0)));
-  return texture(atlas, mix(tile.xy, tile.zw, clamp(local, 0.0, 1.0)));
+  uv = mix(tile.xy, tile.zw, local);
+  return all(equal(local, clamp(local, 0.0, 1.0)));
 }
