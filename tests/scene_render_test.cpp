@@ -213,7 +213,7 @@ TEST_F(SceneRender, FarCharactersAsPointSpritesLookAsQuadsDoEvenAtTheEdges) {
   std::uint32_t pointRecords[2];
   for (int i = 0; i < 2; ++i) {
     render::SceneRenderOptions options = view.options;
-    options.crowd.pointSpritePixels = i == 0 ? 0.0f : 24.0f;
+    options.crowd.pointSpritePixels = i == 0 ? 0.0f : render::CrowdRenderOptions{}.pointSpritePixels;
     render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                    render::kDepthFormat, 1, options);
     renderScene(*ctx_, renderer, camera);  // both halves of the shadow map hold this frame's casters

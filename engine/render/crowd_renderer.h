@@ -46,9 +46,11 @@ struct CrowdRenderOptions {
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
   // Impostors at most this many pixels tall whose square lies wholly in view are drawn as one
-  // point sprite each (one vertex instead of a quad's four and two triangles: -2 to -5 ms at
-  // 100,000 characters on lavapipe). 0, or a device without large points: quads only.
-  float pointSpritePixels = 24.0f;
+  // point sprite each (one vertex instead of a quad's four and two triangles: on lavapipe quads
+  // only cost a third more at 100,000 characters; up to 40 px rather than 24, 13 % less at 10,000).
+  // The default takes every impostor of the default LOD thresholds. 0, or a device without large
+  // points: quads only.
+  float pointSpritePixels = 40.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
   // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
