@@ -91,7 +91,8 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
         // The square tile holds the w x h frame: the projection's aspect stretches it.
         renderer.update(0, palette, pose.morphWeights, makeFrameUniforms(cam, w / h, light));
         ctx.submitAndWait([&](VkCommandBuffer cb) {
-          renderer.recordSkin(cb, 0);
+          // The pose's skinned vertices serve all its yaw bins (the last submission finished).
+          if (bin == 0) renderer.recordSkin(cb, 0);
           target.begin(cb, glm::vec4(0.0f));
           renderer.recordDraw(cb, 0, glm::mat4(1.0f));
           target.endAndCopy(cb);

@@ -3,7 +3,6 @@
 // per character), the raster ceiling (the same triangles through a pass-through vertex shader)
 // and the bandwidth ceiling (a plain compute copy).
 #include <algorithm>
-#include <cassert>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -151,15 +150,12 @@ struct BenchScene {
   LodThresholds lod;
 };
 
-BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, std::uint32_t count,
+BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& crowd,
                      const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart,
                      render::CrowdSkinning skinning, bool full) {
   BenchResult r;
+  const auto count = std::uint32_t(crowd.instances.size());
   r.characters = count;
-  Crowd crowd;
-  crowd.archetypes = scene.archetypes;
-  [[maybe_unused]] const Status laidOut = scene.layout(crowd, count);  // checked up front
-  assert(laidOut.ok());
   const VkExtent2D extent{o.size.width, o.size.height};
   gpu::FrameRing ring(gpu);
   render::SceneRenderOptions so;
@@ -385,22 +381,23 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   VANTAGE_INFO("device: %s (%s), LP_NUM_THREADS=%s", gpu.info().name.c_str(),
                gpu.info().driverVersion.c_str(), lp ? lp : "unset");
 
-  for (std::uint32_t count : options->counts) {  // refuse what cannot be laid out or held, up front
-    Crowd probe;
-    probe.archetypes = archetypes;
-    if (auto st = scene.layout(probe, count); !st)
+  std::vector<Crowd> crowds;  // one per count: refuse what cannot be laid out or held, up front
+  for (std::uint32_t count : options->counts) {
+    Crowd& crowd = crowds.emplace_back();
+    crowd.archetypes = archetypes;
+    if (auto st = scene.layout(crowd, count); !st)
       return std::fprintf(stderr, "error: %s: %s\n", args->positional[0].c_str(), st.error().message.c_str()),
              kExitBadInput;
-    if (auto st = render::CrowdRenderer::checkLimits(gpu, probe); !st)
+    if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st)
       return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   }
   std::vector<BenchResult> results;
   double startupMs = 0.0;
-  for (std::uint32_t count : options->counts) {
-    results.push_back(benchOne(gpu, scene, count, *options, results.empty() ? &startupMs : nullptr,
+  for (const Crowd& crowd : crowds) {
+    results.push_back(benchOne(gpu, scene, crowd, *options, results.empty() ? &startupMs : nullptr,
                                processStart, render::CrowdRenderOptions{}.skinning, true));
     results.back().otherSkinningMs =
-        benchOne(gpu, scene, count, *options, nullptr, processStart,
+        benchOne(gpu, scene, crowd, *options, nullptr, processStart,
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
     VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, %llu point "
