@@ -1,8 +1,9 @@
 #version 460
 // Far characters: a camera-facing quad (rotating about +Y) textured with the atlas tile of the
-// character's nearest key pose seen from the nearest of VANTAGE_IMPOSTOR_YAW_BINS directions, cut
-// to the part of the tile the character covers, so a crest of arms-up spectators still reads from the far end of the stadium. Culling placed
-// the quad (ImpostorQuadGpu); here it only turns towards this pass's camera (or the sun).
+// character's nearest key pose seen from the nearest of VANTAGE_IMPOSTOR_YAW_BINS directions,
+// so a crest of arms-up spectators still reads from the far end of the stadium; the quad spans
+// only the part of the tile the character covers. Culling placed the quad (ImpostorQuadGpu);
+// here it only turns towards this pass's camera (or the sun).
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 

@@ -1,8 +1,8 @@
 #version 460
 // Far characters a few pixels tall (crowd_map.comp chose them, their square wholly in view): one
-// point sprite each instead of a quad's two triangles, as wide as the quad's larger side; the
-// fragment shader places the quad's tile in the square and cuts the rest away. Same atlas tile,
-// covered part and tint as crowd_impostor.vert.
+// point sprite each instead of a quad's two triangles, around the part of the tile the character
+// covers and as wide as its larger side; the fragment shader places that part in the square and
+// cuts the rest away. Same atlas tile, covered part and tint as crowd_impostor.vert.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 

@@ -37,10 +37,12 @@ layout(push_constant) uniform Push { CrowdCullPush push; };
 
 // A far character at most lodPixels.w tall whose square lies wholly in view is drawn as one point
 // sprite (crowd_impostor_point.vert): a point outside the view is dropped whole, so one crossing
-// the view's edge stays a quad.
+// the view's edge stays a quad. The point's square, around the tile's covered part (any tile),
+// lies within the frame's square of side width + height, itself within the margin below (the
+// frame's larger side on each side of the centre).
 bool impostorAsPoint(ImpostorQuadGpu q) {
   const vec4 c = frame.viewProj * vec4(q.center.xyz, 1.0);
-  const float extent = max(q.size.x, q.size.y);  // the square's side (world), as the vertex shader's
+  const float extent = max(q.size.x, q.size.y);  // the frame square's side (world): the point's at most
   const vec4 t = frame.viewProj * vec4(q.center.xyz + vec3(0.0, 0.5 * extent, 0.0), 1.0);
   const float side = 2.0 * abs(t.y / t.w - c.y / c.w) + 4.0 / frame.viewport.y;  // NDC (y), a pixel spare
   const vec2 margin = vec2(side * frame.viewport.y / frame.viewport.x, side);     // the whole side

@@ -52,6 +52,26 @@ float luminanceAt(const std::vector<std::uint8_t>& px, const GlobalCamera& cam, 
   return sum / 9.0f;
 }
 
+// One standing humanoid (sphere_1a's) at the origin: empty, with a test failure, if it does not load.
+Crowd oneCharacter() {
+  auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
+  if (!loaded.ok()) return ADD_FAILURE() << loaded.error().message, Crowd{};
+  auto archetype = makeArchetype(loaded->character, std::make_shared<const ViewSpace>(loaded->viewSpace),
+                                 loaded->stencil);
+  if (!archetype.ok()) return ADD_FAILURE() << archetype.error().message, Crowd{};
+  Crowd crowd;
+  crowd.archetypes.push_back(*archetype);
+  crowd.instances.push_back(Instance{});
+  return crowd;
+}
+
+// The procedural pitch with two rows of stands.
+Character twoRowStadium() {
+  StadiumOptions so;
+  so.rows = 2;
+  return buildStadium(so);
+}
+
 class SceneRender : public test::GpuTest {};
 
 // The wave scene from the pitch, close to one stand's first rows: meshes, impostors, stands,
@@ -70,17 +90,9 @@ struct StandView {
 
 TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   // One standing humanoid in the middle of the procedural pitch, the sun low from +x.
-  auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto archetype = makeArchetype(loaded->character, std::make_shared<const ViewSpace>(loaded->viewSpace),
-                                 loaded->stencil);
-  ASSERT_TRUE(archetype.ok()) << archetype.error().message;
-  Crowd crowd;
-  crowd.archetypes.push_back(*archetype);
-  crowd.instances.push_back(Instance{});
-  StadiumOptions so;
-  so.rows = 2;
-  const Character stadium = buildStadium(so);
+  const Crowd crowd = oneCharacter();
+  ASSERT_EQ(crowd.instances.size(), 1u);
+  const Character stadium = twoRowStadium();
 
   GlobalCamera cam;
   cam.position = {0.0f, 9.0f, 2.5f};
@@ -115,17 +127,9 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
 // drawn from both sides. From under the pitch: the sky where the pitch is one-sided, grass where
 // it is double-sided.
 TEST_F(SceneRender, SceneryBackFacesAreCulledUnlessItsMaterialIsDoubleSided) {
-  auto loaded = loadViewSpace(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/sphere_1a.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto archetype = makeArchetype(loaded->character, std::make_shared<const ViewSpace>(loaded->viewSpace),
-                                 loaded->stencil);
-  ASSERT_TRUE(archetype.ok()) << archetype.error().message;
-  Crowd crowd;
-  crowd.archetypes.push_back(*archetype);
-  crowd.instances.push_back(Instance{});
-  StadiumOptions so;
-  so.rows = 2;
-  const Character oneSided = buildStadium(so);
+  const Crowd crowd = oneCharacter();
+  ASSERT_EQ(crowd.instances.size(), 1u);
+  const Character oneSided = twoRowStadium();
   Character doubleSided = oneSided;
   for (Material& m : doubleSided.materials) m.doubleSided = true;
 
