@@ -62,7 +62,8 @@ void main() {
   const uvec4 state = states[index].info;
 
   const uint lod = chooseLod(projectedRadius(bound.xyz, bound.w), state.z != 0u ? state.x : 0u, arch.stencil.z);
-  LocalCamera cam = mapCamera(index, info.y, arch);
+  uint pathSample;
+  LocalCamera cam = mapCamera(index, info.y, arch, pathSample);
   states[index].lookAtTime = vec4(cam.lookAt, cam.time);
   states[index].directionDistance = vec4(cam.direction, cam.distance);
   states[index].info = uvec4(lod, slot, 1u, 0u);
@@ -70,7 +71,11 @@ void main() {
   const bool impostor = lod == frame.options.x;
   bool point = false;  // an impostor drawn as a point sprite
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
-    const uint pose = nearestKeyPose(arch, cam);
+    // Along the wave's path one pose usually holds from sample to sample (tabulated with them):
+    // then no key view is searched.
+    const uvec2 known = waveSamples[pathSample].farPose.xy;
+    const uint searched = nearestKeyPose(arch, cam, known.y != 0u ? 0u : arch.counts.x);
+    const uint pose = known.y != 0u ? known.x : searched;
     stencils[slot].header = uvec4(0u, index, pose, 0u);
     // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
     const uint row = impostors[info.x].rows.x + pose;

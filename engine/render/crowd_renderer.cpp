@@ -71,8 +71,18 @@ void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) 
                          glm::vec4(t.translation, 0.0f), glm::vec4(t.scale, 0.0f)});
   const std::uint32_t firstWaveSample = std::uint32_t(d.waveSamples.size());
   assert(a.waveSamples.size() == kWaveSamples);
-  for (const ViewCamera& c : a.waveSamples)
-    d.waveSamples.push_back({glm::vec4(c.lookAt, c.time), glm::vec4(c.direction, c.distance)});
+  for (std::uint32_t i = 0; i < kWaveSamples; ++i) {
+    const ViewCamera& c = a.waveSamples[i];
+    d.waveSamples.push_back({glm::vec4(c.lookAt, c.time), glm::vec4(c.direction, c.distance),
+                             glm::uvec4(nearestKeyPose(vs, c), i + 1 < kWaveSamples, 0, 0)});
+    // One far pose from this sample to the next, where 16 cameras along the way all get it (a
+    // change of pose narrower than that is a near-tie the search would settle either way).
+    glm::uvec4& farPose = d.waveSamples.back().farPose;
+    for (std::uint32_t k = 1; k <= 16 && farPose.y; ++k) {
+      const float s = (float(i) + float(k) / 16.0f) / float(kWaveSamples - 1);
+      farPose.y = nearestKeyPose(vs, waveCamera(a.waveSamples, s)) == farPose.x;
+    }
+  }
   g.counts.x = std::uint32_t(vs.keyViews().size());
   g.counts.w = std::uint32_t(vs.hull().size());
   g.offsets2.z = firstWaveSample;

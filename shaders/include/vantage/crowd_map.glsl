@@ -24,11 +24,13 @@ uint chooseLod(float px, uint previous, uint lodCount) {
   return lod;
 }
 
-// crowd/crowd.cpp waveCamera: the two nearest of the archetype's tabulated path samples.
-LocalCamera waveCamera(uint first, float s) {
+// crowd/crowd.cpp waveCamera: the two nearest of the archetype's tabulated path samples, the first
+// of them `pathSample` (waveSamples[] index).
+LocalCamera waveCamera(uint first, float s, out uint pathSample) {
   const float x = clamp(s, 0.0, 1.0) * float(VANTAGE_WAVE_SAMPLES - 1u);
   const uint i = min(uint(x), VANTAGE_WAVE_SAMPLES - 2u);
   const float f = x - float(i);
+  pathSample = first + i;
   const WaveSampleGpu a = waveSamples[first + i], b = waveSamples[first + i + 1u];
   return LocalCamera(a.lookAtTime.xyz + f * (b.lookAtTime.xyz - a.lookAtTime.xyz),
                      normalize(a.directionDistance.xyz + f * (b.directionDistance.xyz - a.directionDistance.xyz)),
@@ -42,14 +44,16 @@ float wrapPi(float a) {
   return a - 3.14159265359;
 }
 
-// Instance `index` of instances[], whose mapping kind is `mapping`.
-LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch) {
+// Instance `index` of instances[], whose mapping kind is `mapping`. `pathSample`: the wave path
+// sample the camera follows (waveCamera); off the wave, the archetype's last (farPose.y 0).
+LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch, out uint pathSample) {
+  pathSample = arch.offsets2.z + VANTAGE_WAVE_SAMPLES - 1u;
   if (mapping == VANTAGE_MAPPING_WAVE) {
     const vec4 shape = instances[index].shape;
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
     const float phi = wrapPi(shape.w - frame.wave.x + shape.y);
-    return waveCamera(arch.offsets2.z, clamp(0.5 - phi / shape.z, 0.0, 1.0));
+    return waveCamera(arch.offsets2.z, clamp(0.5 - phi / shape.z, 0.0, 1.0), pathSample);
   }
   const vec3 p = (instances[index].inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;

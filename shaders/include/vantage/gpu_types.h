@@ -164,8 +164,12 @@ VANTAGE_CHECK_LAYOUT(PaletteEntryGpu, 80);
 struct WaveSampleGpu {
   vec4 lookAtTime;         // xyz look-at, w sampling time
   vec4 directionDistance;  // xyz unit direction, w distance
+  // The far pose (viewspace/stencil.h nearestKeyPose) from this sample to the next: x the pose,
+  // y 1 where every camera between the two gets it (an impostor there searches no key views),
+  // 0 where the pose changes between them or no sample follows.
+  uvec4 farPose;
 };
-VANTAGE_CHECK_LAYOUT(WaveSampleGpu, 32);
+VANTAGE_CHECK_LAYOUT(WaveSampleGpu, 48);
 
 // Placement and its inverse are computed once on the CPU (crowd/crowd.cpp placementMatrix):
 // no trigonometry per vertex, and the rigid mapping uses bit-identical matrices on both sides.

@@ -137,11 +137,13 @@ void computeStencil(CrowdArchetypeGpu arch, LocalCamera cam, out StencilGpu s) {
 
 // The one key pose an impostor shows: the nearest key view's (the metric; lowest index on ties)
 // heavier bracketing station. No weights: a far character needs no blend.
-// viewspace/stencil.h nearestKeyPose: the nearest key view's station nearer the camera.
-uint nearestKeyPose(CrowdArchetypeGpu arch, LocalCamera cam) {
+// viewspace/stencil.h nearestKeyPose: the nearest key view's station nearer the camera. Searches
+// the first `keys` key views (arch.counts.x: all; 0 where the caller knows the pose already: a
+// loop no lane of a group enters costs lavapipe nothing, a branch around it would not help).
+uint nearestKeyPose(CrowdArchetypeGpu arch, LocalCamera cam, uint keys) {
   uint best = 0u;
   float bestDelta = 3.4e38;
-  for (uint i = 0u; i < arch.counts.x; ++i) {
+  for (uint i = 0u; i < keys; ++i) {
     const float delta = keyMetric(arch, arch.offsets.x + i, cam);
     if (delta < bestDelta) bestDelta = delta, best = i;
   }
