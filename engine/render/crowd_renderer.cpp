@@ -36,6 +36,17 @@ float uintAsFloatBits(std::uint32_t v) {
   return f;
 }
 
+// WaveSampleGpu::farPose of the wave path's sample i: its far pose, and whether that pose holds
+// up to the next sample (16 cameras along the way all get it; a change of pose narrower than that
+// is a near-tie the search would settle either way).
+glm::uvec4 waveFarPose(const ViewSpace& vs, const std::vector<ViewCamera>& samples, std::uint32_t i) {
+  const std::uint32_t pose = nearestKeyPose(vs, samples[i]);
+  bool holds = i + 1 < samples.size();
+  for (std::uint32_t k = 1; k <= 16 && holds; ++k)
+    holds = nearestKeyPose(vs, waveCamera(samples, (float(i) + float(k) / 16.0f) / float(samples.size() - 1))) == pose;
+  return glm::uvec4(pose, holds ? 1u : 0u, 0u, 0u);
+}
+
 // Everything the GPU reads about archetypes, flattened into arrays.
 struct StaticData {
   std::vector<gpu::CrowdArchetypeGpu> archetypes;
@@ -74,14 +85,7 @@ void addViewSpace(const Archetype& a, StaticData& d, gpu::CrowdArchetypeGpu& g) 
   for (std::uint32_t i = 0; i < kWaveSamples; ++i) {
     const ViewCamera& c = a.waveSamples[i];
     d.waveSamples.push_back({glm::vec4(c.lookAt, c.time), glm::vec4(c.direction, c.distance),
-                             glm::uvec4(nearestKeyPose(vs, c), i + 1 < kWaveSamples, 0, 0)});
-    // One far pose from this sample to the next, where 16 cameras along the way all get it (a
-    // change of pose narrower than that is a near-tie the search would settle either way).
-    glm::uvec4& farPose = d.waveSamples.back().farPose;
-    for (std::uint32_t k = 1; k <= 16 && farPose.y; ++k) {
-      const float s = (float(i) + float(k) / 16.0f) / float(kWaveSamples - 1);
-      farPose.y = nearestKeyPose(vs, waveCamera(a.waveSamples, s)) == farPose.x;
-    }
+                             waveFarPose(vs, a.waveSamples, i)});
   }
   g.counts.x = std::uint32_t(vs.keyViews().size());
   g.counts.w = std::uint32_t(vs.hull().size());

@@ -5,10 +5,9 @@
 // nothing; the camera never rolls, so rows share an elevation). The scenery is cut into chunks (a
 // grid over the ground) and only the chunks in the camera's view are drawn: a stadium's stands
 // surround the camera, and lavapipe's one-threaded vertex stage shades and clips every triangle
-// it is given. One-sided materials (glTF's default) are drawn with their back faces culled: a
-// stand's treads seen from below and its risers' backs cost lavapipe a pass over every 4x4 block
-// of pixels they cross even when the depth test rejects them all. Per frame in flight: the frame
-// constants and the chunks drawn.
+// it is given. One-sided materials (glTF's default) are drawn with their back faces culled (a
+// stand's treads seen from below are never rasterized: docs/PERFORMANCE.md). Per frame in flight:
+// the frame constants and the chunks drawn.
 #pragma once
 
 #include <cstdint>
