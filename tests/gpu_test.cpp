@@ -1,6 +1,7 @@
 // GPU tests on the default device (lavapipe on CI) with validation on: skinning held to the CPU
 // reference, a rendered frame that shows a lit character, frames in flight under
-// synchronization validation, and proof that the validation hook really fails a test.
+// synchronization validation, uploads read back, and proof that the validation hook really fails
+// a test.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -182,6 +183,33 @@ TEST_F(GpuSyncValidation, FramesInFlightHaveNoHazards) {
     frames.submit(slot);
   }
   frames.waitAll();
+}
+
+// uploadBuffer's bytes reach the device whichever way it took: written in place where the
+// device's memory is unified (lavapipe's is), staged and copied elsewhere. Read back by a GPU copy.
+class GpuUpload : public GpuTest {
+ protected:
+  bool syncValidation() const override { return true; }
+};
+
+TEST_F(GpuUpload, BufferHoldsItsBytesWhereverItLives) {
+  std::vector<std::uint8_t> bytes((3u << 20) + 13u);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = std::uint8_t((i * 2654435761u) >> 13);
+  const gpu::Buffer buffer = gpu::uploadBuffer<std::uint8_t>(*ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  if (ctx_->info().isCpu()) {
+    EXPECT_TRUE(ctx_->unifiedMemory());
+    EXPECT_NE(buffer.mapped(), nullptr) << "written in place";
+  }
+  gpu::Buffer readback(*ctx_, bytes.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::kReadback);
+  ctx_->submitAndWait([&](VkCommandBuffer cb) {
+    const VkBufferCopy region{0, 0, bytes.size()};
+    vkCmdCopyBuffer(cb, buffer.handle(), readback.handle(), 1, &region);
+    gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  });
+  readback.invalidate();
+  const auto* got = static_cast<const std::uint8_t*>(readback.mapped());
+  EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), got));
 }
 
 // A pipeline cache file from elsewhere (or garbage) is ignored; the context saves a valid one

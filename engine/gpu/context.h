@@ -63,6 +63,10 @@ class Context {
   // Memory type index with all `required` property bits among `typeBits`; kNoMemoryType if none.
   static constexpr std::uint32_t kNoMemoryType = ~0u;
   std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required) const;
+  // Whether the host can map the device's main memory: a device-local, host-visible, coherent
+  // memory type on the largest device-local heap (unified memory: CPU drivers such as lavapipe,
+  // integrated GPUs, discrete GPUs with resizable BAR). Static data is then written in place.
+  bool unifiedMemory() const { return unifiedMemory_; }
 
   // Validation messages of warning or error severity seen so far (0 when validation is off).
   std::uint32_t validationMessageCount() const { return validationMessages_.load(); }
@@ -96,6 +100,7 @@ class Context {
   DeviceInfo info_;
   VkPhysicalDeviceLimits limits_{};
   VkPhysicalDeviceMemoryProperties memory_{};
+  bool unifiedMemory_ = false;
   void loadPipelineCache(const std::string& path);
   void savePipelineCache() const;
 

@@ -21,6 +21,11 @@ VkDeviceMemory allocate(Context& ctx, const VkMemoryRequirements& req, MemoryDom
       type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
                                                         VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
       break;
+    case MemoryDomain::kDeviceMapped:
+      type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT |
+                                                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                        VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+      break;
     case MemoryDomain::kReadback:
       type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
                                                         VK_MEMORY_PROPERTY_HOST_CACHED_BIT |
@@ -158,6 +163,14 @@ void Image::release() {
 }
 
 Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsageFlags usage) {
+  if (ctx.unifiedMemory() && !bytes.empty()) {
+    // Written in place: no staging copy, no submission (on lavapipe the copies and their first
+    // touch of fresh pages cost ~0.1 s of a 100,000-character start). The host writes reach
+    // every command submitted after them (coherent memory: vkQueueSubmit makes them visible).
+    Buffer buffer(ctx, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDeviceMapped);
+    std::memcpy(buffer.mapped(), bytes.data(), bytes.size());
+    return buffer;
+  }
   Buffer buffer(ctx, bytes.size(), usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDevice);
   if (bytes.empty()) return buffer;
   Buffer staging(ctx, bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kUpload);

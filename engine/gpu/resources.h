@@ -16,6 +16,9 @@ enum class MemoryDomain {
   kDevice,    // GPU-local; filled by transfers or shaders
   kUpload,    // host-visible, coherent, persistently mapped: CPU writes, GPU reads
   kReadback,  // host-visible (cached when possible), persistently mapped: GPU writes, CPU reads
+  // Device-local, host-visible, coherent, persistently mapped: static data the CPU writes in
+  // place (only where Context::unifiedMemory(): uploadBuffer's choice).
+  kDeviceMapped,
 };
 
 class Buffer {
@@ -79,8 +82,9 @@ class Image {
   VkImageAspectFlags aspect_ = 0;
 };
 
-// Creates a kDevice buffer with `usage | TRANSFER_DST` holding `bytes` (copied through a
-// staging buffer; waits). For load-time data only.
+// Creates a device buffer with `usage | TRANSFER_DST` holding `bytes`: kDeviceMapped and written
+// in place where the context has unified memory, else kDevice, copied through a staging buffer
+// (waits). For load-time data only.
 Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsageFlags usage);
 
 template <class T>

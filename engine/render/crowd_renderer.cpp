@@ -263,6 +263,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                      : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
                                                    : std::clamp<std::uint32_t>(instanceCount_ * 48u, 65536u, 3000000u);
   std::vector<gpu::InstanceGpu> instances;
+  instances.reserve(crowd.instances.size());
   for (const Instance& in : crowd.instances) {
     const glm::mat4 placement = placementMatrix(in);
     const BoundingSphere bound = worldBound(crowd.archetypes[in.archetype], in);
