@@ -88,6 +88,10 @@ case $case_name in
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["device"] and d["driver"] and "lp_num_threads" in d and d["startup_ms"] > 0
+phases = d["startup_phases_ms"]  # consecutive parts of the start-up, in order
+assert sorted(phases) == sorted(["scene", "context", "layout", "renderer", "first_frame"]), phases
+assert all(v >= 0 for v in phases.values()) and phases["renderer"] > 0 and phases["first_frame"] > 0
+assert abs(sum(phases.values()) - d["startup_ms"]) < 1e-6 * d["startup_ms"] + 1e-3
 assert d["input"].endswith("two_lookats_2.json") and d["shadows"] is False  # the grid: no stands
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",

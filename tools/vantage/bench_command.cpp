@@ -43,6 +43,13 @@ struct BenchOptions {
   bool layers = false;            // --layers: what each part of the frame costs
 };
 
+// Start-up's milestones, ms from process start: the scene file read (view spaces, characters,
+// stands), the Vulkan context created, every crowd laid out, the first crowd's renderer built
+// (impostor atlas, buffers, pipelines), its first frame finished (startup_ms).
+struct StartupStamps {
+  double scene = 0, context = 0, layout = 0, renderer = 0, firstFrame = 0;
+};
+
 struct BenchResult {
   std::uint32_t characters = 0;
   std::vector<double> frameMs;
@@ -151,7 +158,7 @@ struct BenchScene {
 };
 
 BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& crowd,
-                     const BenchOptions& o, double* firstFrameMs, Clock::time_point processStart,
+                     const BenchOptions& o, StartupStamps* startup, Clock::time_point processStart,
                      render::CrowdSkinning skinning, bool full) {
   BenchResult r;
   const auto count = std::uint32_t(crowd.instances.size());
@@ -192,12 +199,13 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     if (copyPixels) targets[slot.index]->endAndCopy(slot.cmd);
     else targets[slot.index]->end(slot.cmd);
   };
-  if (firstFrameMs) {  // startup: process start to the first finished frame
+  if (startup) {  // startup: process start to the first finished frame
+    startup->renderer = msSince(processStart);
     gpu::FrameSlot& slot = ring.begin();
     crowdFrame(slot, 0);
     ring.submit(slot);
     ring.waitAll();
-    *firstFrameMs = msSince(processStart);
+    startup->firstFrame = msSince(processStart);
   }
   runFrames(ring, o, crowdFrame, 0, true);
   passes.clear();
@@ -370,6 +378,8 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   }
   const std::vector<Archetype>& archetypes = scene.archetypes;
 
+  StartupStamps startup;
+  startup.scene = msSince(processStart);
   gpu::ContextOptions co;
   co.device = args->get("--device").value_or("");
   co.validation = args->has("--validation");
@@ -377,6 +387,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   auto ctx = gpu::Context::create(co);
   if (!ctx) return std::fprintf(stderr, "error: %s\n", ctx.error().message.c_str()), kExitBadInput;
   gpu::Context& gpu = **ctx;
+  startup.context = msSince(processStart);
   const char* lp = std::getenv("LP_NUM_THREADS");
   VANTAGE_INFO("device: %s (%s), LP_NUM_THREADS=%s", gpu.info().name.c_str(),
                gpu.info().driverVersion.c_str(), lp ? lp : "unset");
@@ -391,10 +402,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st)
       return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   }
+  startup.layout = msSince(processStart);
   std::vector<BenchResult> results;
-  double startupMs = 0.0;
   for (const Crowd& crowd : crowds) {
-    results.push_back(benchOne(gpu, scene, crowd, *options, results.empty() ? &startupMs : nullptr,
+    results.push_back(benchOne(gpu, scene, crowd, *options, results.empty() ? &startup : nullptr,
                                processStart, render::CrowdRenderOptions{}.skinning, true));
     results.back().otherSkinningMs =
         benchOne(gpu, scene, crowd, *options, nullptr, processStart,
@@ -449,7 +460,16 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     }
     out["results"].push_back(j);
   }
-  out["startup_ms"] = startupMs;
+  out["startup_ms"] = startup.firstFrame;
+  out["startup_phases_ms"] = {{"scene", startup.scene},
+                              {"context", startup.context - startup.scene},
+                              {"layout", startup.layout - startup.context},
+                              {"renderer", startup.renderer - startup.layout},
+                              {"first_frame", startup.firstFrame - startup.renderer}};
+  VANTAGE_INFO("startup %.0f ms: scene %.0f, context %.0f, layout %.0f, renderer %.0f, first frame %.0f",
+               startup.firstFrame, startup.scene, startup.context - startup.scene,
+               startup.layout - startup.context, startup.renderer - startup.layout,
+               startup.firstFrame - startup.renderer);
   std::printf("%s\n", out.dump(2).c_str());
   if (!options->json.empty()) std::ofstream(options->json) << out.dump(2) << "\n";
   if (!options->csv.empty()) {
