@@ -324,12 +324,15 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   constexpr VkDescriptorType kUbo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
+  // Only the skinning mode's own pipelines are created (each costs lavapipe milliseconds of
+  // start-up); the other mode's layouts exist, and its sets, unused.
+  const bool computeSkinning = options_.skinning == CrowdSkinning::kCompute;
   auto compute = [&](gpu::PipelineSet& p, std::initializer_list<gpu::Binding> bindings,
-                     std::uint32_t push, std::span<const std::uint32_t> spirv) {
+                     std::uint32_t push, std::span<const std::uint32_t> spirv, bool used = true) {
     p.device = dev;
     p.setLayout = gpu::createSetLayout(dev, bindings);
     p.layout = gpu::createPipelineLayout(dev, p.setLayout, push, kCs);
-    p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
+    if (used) p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
   };
   compute(cull_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -349,7 +352,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   compute(skin_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}},
-          0, shaders::crowd_skin_comp);
+          0, shaders::crowd_skin_comp, computeSkinning);
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
   constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
   draw_.device = dev;
@@ -373,12 +376,14 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.cache = ctx_.pipelineCache();
   const FragmentConstants fragment(colorFormat);
   desc.fragmentSpecialization = fragment.info();
-  draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
   const VkBool32 noSkin = VK_FALSE;
   const VkSpecializationMapEntry entry{0, 0, sizeof noSkin};
   const VkSpecializationInfo spec{1, &entry, sizeof noSkin, &noSkin};
-  desc.vertexSpecialization = &spec;
-  passThrough_ = gpu::createGraphicsPipeline(dev, desc);
+  if (!computeSkinning) {
+    draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+    desc.vertexSpecialization = &spec;
+    passThrough_ = gpu::createGraphicsPipeline(dev, desc);
+  }
 
   drawSkinned_.device = dev;
   drawSkinned_.setLayout =
@@ -387,7 +392,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.vertex = shaders::crowd_skinned_vert;
   desc.vertexSpecialization = nullptr;
   desc.layout = drawSkinned_.layout;
-  drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  if (computeSkinning) drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 
   impostor_.device = dev;
   impostor_.setLayout = gpu::createSetLayout(
@@ -408,12 +413,9 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   gpu::GraphicsPipelineDesc depth;
   depth.depthFormat = kDepthFormat;
   depth.cache = ctx_.pipelineCache();
-  depth.vertex = shaders::crowd_vert;
-  depth.layout = draw_.layout;
-  shadowDraw_ = gpu::createGraphicsPipeline(dev, depth);
-  depth.vertex = shaders::crowd_skinned_vert;
-  depth.layout = drawSkinned_.layout;
-  shadowSkinned_ = gpu::createGraphicsPipeline(dev, depth);
+  depth.vertex = computeSkinning ? shaders::crowd_skinned_vert : shaders::crowd_vert;
+  depth.layout = computeSkinning ? drawSkinned_.layout : draw_.layout;
+  (computeSkinning ? shadowSkinned_ : shadowDraw_) = gpu::createGraphicsPipeline(dev, depth);
   depth.vertex = shaders::crowd_impostor_vert;
   depth.fragment = shaders::crowd_impostor_depth_frag;
   depth.layout = impostor_.layout;

@@ -207,7 +207,9 @@ class CrowdRenderer {
   float pointSpritePixels_ = 0.0f;  // options_.pointSpritePixels as the device allows
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
   VkPipeline map_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
-  VkPipeline passThrough_ = VK_NULL_HANDLE;  // draw_'s layout, unskinned vertex shader
+  // draw_'s layout, unskinned vertex shader (vertex-shader skinning only: compute skinning's
+  // draw is pass-through already). Each mode creates only its own pipelines.
+  VkPipeline passThrough_ = VK_NULL_HANDLE;
   // Depth-only, into the shadow map: draw_'s, drawSkinned_'s and impostor_'s layouts.
   VkPipeline shadowDraw_ = VK_NULL_HANDLE, shadowSkinned_ = VK_NULL_HANDLE,
              shadowImpostor_ = VK_NULL_HANDLE, shadowImpostorPoints_ = VK_NULL_HANDLE;
