@@ -11,6 +11,9 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -48,6 +51,11 @@ struct BenchOptions {
 // (impostor atlas, buffers, pipelines), its first frame finished (startup_ms).
 struct StartupStamps {
   double scene = 0, context = 0, layout = 0, renderer = 0, firstFrame = 0;
+  // The consecutive parts, in order (they add up to firstFrame).
+  std::vector<std::pair<const char*, double>> phases() const {
+    return {{"scene", scene}, {"context", context - scene}, {"layout", layout - context},
+            {"renderer", renderer - layout}, {"first_frame", firstFrame - renderer}};
+  }
 };
 
 struct BenchResult {
@@ -461,15 +469,12 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     out["results"].push_back(j);
   }
   out["startup_ms"] = startup.firstFrame;
-  out["startup_phases_ms"] = {{"scene", startup.scene},
-                              {"context", startup.context - startup.scene},
-                              {"layout", startup.layout - startup.context},
-                              {"renderer", startup.renderer - startup.layout},
-                              {"first_frame", startup.firstFrame - startup.renderer}};
-  VANTAGE_INFO("startup %.0f ms: scene %.0f, context %.0f, layout %.0f, renderer %.0f, first frame %.0f",
-               startup.firstFrame, startup.scene, startup.context - startup.scene,
-               startup.layout - startup.context, startup.renderer - startup.layout,
-               startup.firstFrame - startup.renderer);
+  std::string phaseLog;
+  for (const auto& [name, ms] : startup.phases()) {
+    out["startup_phases_ms"][name] = ms;
+    phaseLog += std::string(phaseLog.empty() ? "" : ", ") + name + " " + std::to_string(std::lround(ms));
+  }
+  VANTAGE_INFO("startup %.0f ms: %s", startup.firstFrame, phaseLog.c_str());
   std::printf("%s\n", out.dump(2).c_str());
   if (!options->json.empty()) std::ofstream(options->json) << out.dump(2) << "\n";
   if (!options->csv.empty()) {
