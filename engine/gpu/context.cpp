@@ -148,9 +148,9 @@ Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, std::string s
   return Error{"--device " + selector + ": no Vulkan 1.3 device name contains it"};
 }
 
-// A device-local, host-visible, coherent memory type on the largest device-local heap: the
-// host maps the memory the device works in (Context::unifiedMemory).
-bool hostMapsMainMemory(const VkPhysicalDeviceMemoryProperties& m) {
+// A device-local, host-visible, coherent memory type on the largest device-local heap (the host
+// maps the memory the device works in: Context::unifiedMemory); kNoMemoryType if none.
+std::uint32_t findMappedMainMemoryType(const VkPhysicalDeviceMemoryProperties& m) {
   std::uint32_t largest = ~0u;
   for (std::uint32_t h = 0; h < m.memoryHeapCount; ++h)
     if ((m.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) &&
@@ -159,8 +159,8 @@ bool hostMapsMainMemory(const VkPhysicalDeviceMemoryProperties& m) {
   constexpr VkMemoryPropertyFlags kMapped =
       VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
   for (std::uint32_t i = 0; i < m.memoryTypeCount; ++i)
-    if ((m.memoryTypes[i].propertyFlags & kMapped) == kMapped && m.memoryTypes[i].heapIndex == largest) return true;
-  return false;
+    if ((m.memoryTypes[i].propertyFlags & kMapped) == kMapped && m.memoryTypes[i].heapIndex == largest) return i;
+  return Context::kNoMemoryType;
 }
 
 }  // namespace
@@ -280,7 +280,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   vkGetPhysicalDeviceProperties(ctx->physical_, &props);
   ctx->limits_ = props.limits;
   vkGetPhysicalDeviceMemoryProperties(ctx->physical_, &ctx->memory_);
-  ctx->unifiedMemory_ = hostMapsMainMemory(ctx->memory_);
+  ctx->mappedMainMemoryType_ = findMappedMainMemoryType(ctx->memory_);
 
   // One queue family that does graphics and compute (every conformant device has one).
   std::uint32_t familyCount = 0;

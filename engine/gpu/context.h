@@ -66,7 +66,10 @@ class Context {
   // Whether the host can map the device's main memory: a device-local, host-visible, coherent
   // memory type on the largest device-local heap (unified memory: CPU drivers such as lavapipe,
   // integrated GPUs, discrete GPUs with resizable BAR). Static data is then written in place.
-  bool unifiedMemory() const { return unifiedMemory_; }
+  bool unifiedMemory() const { return mappedMainMemoryType_ != kNoMemoryType; }
+  // That memory type (kNoMemoryType without unified memory): a discrete GPU's small BAR heap,
+  // though device-local and host-visible too, is never the one chosen.
+  std::uint32_t mappedMainMemoryType() const { return mappedMainMemoryType_; }
 
   // Validation messages of warning or error severity seen so far (0 when validation is off).
   std::uint32_t validationMessageCount() const { return validationMessages_.load(); }
@@ -100,7 +103,7 @@ class Context {
   DeviceInfo info_;
   VkPhysicalDeviceLimits limits_{};
   VkPhysicalDeviceMemoryProperties memory_{};
-  bool unifiedMemory_ = false;
+  std::uint32_t mappedMainMemoryType_ = kNoMemoryType;
   void loadPipelineCache(const std::string& path);
   void savePipelineCache() const;
 

@@ -21,11 +21,15 @@ VkDeviceMemory allocate(Context& ctx, const VkMemoryRequirements& req, MemoryDom
       type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
                                                         VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
       break;
-    case MemoryDomain::kDeviceMapped:
-      type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT |
-                                                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                        VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    case MemoryDomain::kDeviceMapped: {  // the main heap's mapped type where the buffer may use it
+      const std::uint32_t mapped = ctx.mappedMainMemoryType();
+      type = mapped != Context::kNoMemoryType && (req.memoryTypeBits & (1u << mapped))
+                 ? mapped
+                 : ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT |
+                                                              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                              VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
       break;
+    }
     case MemoryDomain::kReadback:
       type = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
                                                         VK_MEMORY_PROPERTY_HOST_CACHED_BIT |
