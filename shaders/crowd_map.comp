@@ -14,8 +14,6 @@ layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetype
 layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
-layout(std430, set = 0, binding = 5) readonly buffer WaveSamples { WaveSampleGpu waveSamples[]; };
-layout(std430, set = 0, binding = 6) readonly buffer Instances { InstanceGpu instances[]; };
 layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
 layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu stencils[]; };
 layout(std430, set = 0, binding = 9) buffer Buckets { DrawCommandGpu buckets[]; };
@@ -24,12 +22,26 @@ layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counter
 layout(std430, set = 0, binding = 12) readonly buffer BucketInfo { CrowdBucketGpu bucketInfo[]; };
 layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slots[]; };
 layout(std430, set = 0, binding = 14) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
-layout(std430, set = 0, binding = 15) readonly buffer Rows { ImpostorRowGpu rows[]; };
 layout(std430, set = 0, binding = 16) writeonly buffer Quads { ImpostorQuadGpu quads[]; };
 layout(std430, set = 0, binding = 17) writeonly buffer BlendList { uint blendList[]; };
 layout(std430, set = 0, binding = 18) readonly buffer VisibleList { uint visibleList[]; };
 
 layout(push_constant) uniform Push { CrowdCullPush push; };
+// The static per-instance, wave-path and atlas-row data as texels (float and uint views of the
+// same bytes), not storage buffers: lavapipe loads a storage buffer lane by lane, component by
+// component, but fetches texels in vector code (the compute passes of 100,000 characters:
+// 16.2-17.0 -> 10.4-10.6 ms). InstanceGpu is 12 texels (placement 0-3, inverse 4-7, shape 8,
+// info 9, tint 10, bound 11), WaveSampleGpu 3, ImpostorRowGpu 2.
+layout(set = 0, binding = 5) uniform samplerBuffer waveTexels;
+layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
+layout(set = 0, binding = 15) uniform samplerBuffer rowTexels;
+layout(set = 0, binding = 19) uniform usamplerBuffer instanceTexelsUint;
+layout(set = 0, binding = 20) uniform usamplerBuffer waveTexelsUint;
+vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * 12 + texel); }
+mat4 instanceMatrix(uint index, int first) {
+  return mat4(instanceTexel(index, first), instanceTexel(index, first + 1), instanceTexel(index, first + 2),
+              instanceTexel(index, first + 3));
+}
 
 #include "vantage/crowd_map.glsl"
 #include "vantage/srgb.glsl"
@@ -54,9 +66,9 @@ void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
   const uint index = visibleList[slot];
-  const vec4 bound = instances[index].bound;
-  const uvec4 info = instances[index].info;
-  const mat4 placement = instances[index].placement;
+  const vec4 bound = instanceTexel(index, 11);
+  const uvec4 info = texelFetch(instanceTexelsUint, int(index) * 12 + 9);
+  const mat4 placement = instanceMatrix(index, 0);
 
   const CrowdArchetypeGpu arch = archetypes[info.x];
   const uvec4 state = states[index].info;
@@ -73,18 +85,19 @@ void main() {
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
     // Along the wave's path one pose usually holds from sample to sample (tabulated with them):
     // then no key view is searched.
-    const uvec2 known = waveSamples[pathSample].farPose.xy;
+    const uvec2 known = texelFetch(waveTexelsUint, int(pathSample) * 3 + 2).xy;  // farPose
     const uint searched = nearestKeyPose(arch, cam, known.y != 0u ? 0u : arch.counts.x);
     const uint pose = known.y != 0u ? known.x : searched;
     stencils[slot].header = uvec4(0u, index, pose, 0u);
     // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
     const uint row = impostors[info.x].rows.x + pose;
-    const ImpostorRowGpu tile = rows[row];
-    const float scale = instances[index].shape.x;
+    const ImpostorRowGpu tile = ImpostorRowGpu(texelFetch(rowTexels, int(row) * 2),
+                                               texelFetch(rowTexels, int(row) * 2 + 1));
+    const float scale = instanceTexel(index, 8).x;
     ImpostorQuadGpu q;
     q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
-    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instances[index].tint.rgb), 1.0)), 0u, 0u);
+    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
     quads[slot] = q;
     point = impostorAsPoint(q);
   } else {

@@ -156,6 +156,12 @@ DescriptorWriter& DescriptorWriter::sampledAt(std::uint32_t binding, VkSampler s
   return *this;
 }
 
+DescriptorWriter& DescriptorWriter::texelsAt(std::uint32_t binding, VkBufferView view) {
+  texels.push_back(view);
+  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texels.size() - 1});
+  return *this;
+}
+
 void DescriptorWriter::write(VkDevice device) const {
   std::vector<VkWriteDescriptorSet> writes(bindings.size());
   for (std::uint32_t i = 0; i < bindings.size(); ++i) {
@@ -166,6 +172,7 @@ void DescriptorWriter::write(VkDevice device) const {
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = type;
     if (type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) writes[i].pImageInfo = &images[index];
+    else if (type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) writes[i].pTexelBufferView = &texels[index];
     else writes[i].pBufferInfo = &buffers[index];
   }
   vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);

@@ -59,6 +59,7 @@ struct DescriptorWriter {
   VkDescriptorSet set;
   std::vector<VkDescriptorBufferInfo> buffers;
   std::vector<VkDescriptorImageInfo> images;
+  std::vector<VkBufferView> texels;
   struct Entry {
     std::uint32_t binding;
     VkDescriptorType type;
@@ -72,6 +73,8 @@ struct DescriptorWriter {
   DescriptorWriter& sampled(VkSampler sampler, VkImageView view);  // shader-read-only layout
   DescriptorWriter& sampledAt(std::uint32_t binding, VkSampler sampler, VkImageView view,
                               VkImageLayout layout);
+  // A uniform texel buffer (a formatted view of a buffer) at `binding`.
+  DescriptorWriter& texelsAt(std::uint32_t binding, VkBufferView view);
   void write(VkDevice device) const;
 };
 

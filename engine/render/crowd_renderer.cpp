@@ -21,6 +21,7 @@ using gpu::MemoryDomain;
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+constexpr VkBufferUsageFlags kTexels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 // The level drawn as impostors (with an atlas): CrowdFrameGpu.options.x.
 constexpr std::uint32_t kImpostorLevel = 2;
 
@@ -172,6 +173,12 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                    std::to_string(b.bytes >> 20) + " MB of " + b.what + " in one buffer; " +
                    ctx.info().name + " allows " + std::to_string(range >> 20) +
                    " MB per storage buffer: use fewer characters"};
+  // Culling and the map pass read the instances as texels of 16 bytes (texels_).
+  const std::uint64_t texels = n * sizeof(gpu::InstanceGpu) / 16;
+  if (texels > ctx.limits().maxTexelBufferElements)
+    return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
+                 " texels of instance data in one texel buffer; " + ctx.info().name + " allows " +
+                 std::to_string(ctx.limits().maxTexelBufferElements) + ": use fewer characters"};
   if (options.impostors && poses * 64 > ctx.limits().maxImageDimension2D)
     return Error{std::to_string(poses) + " key poses in all: the impostor atlas would exceed " +
                  std::to_string(ctx.limits().maxImageDimension2D) + " pixels"};
@@ -199,6 +206,9 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
+  for (VkBufferView v : {texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
+                         texels_.impostorRows})
+    vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
                        impostorPoints_})
@@ -241,7 +251,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
-    impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage);
+    impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage | kTexels);
     impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kStorage);
     // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
     // a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
@@ -256,7 +266,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     quadIndices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, quads, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
-    impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage, MemoryDomain::kDevice);
+    impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage | kTexels, MemoryDomain::kDevice);
     impostorTiles_ = Buffer(ctx_, sizeof(gpu::ImpostorTileGpu), kStorage, MemoryDomain::kDevice);
   }
   skinnedCapacity_ = !compute ? 0
@@ -276,13 +286,27 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
   stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);
   hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
-  waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kStorage);
+  waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kStorage | kTexels);
   poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
   parents_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.parents, kStorage);
   entries_ = gpu::uploadBuffer<gpu::PaletteEntryGpu>(ctx_, d.entries, kStorage);
   vertices_ = gpu::uploadBuffer<gpu::CrowdVertexGpu>(ctx_, d.vertices, kStorage);
   indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-  instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage);
+  instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage | kTexels);
+  // Culling and the map pass read these as texels (vec4 or uvec4 each): lavapipe fetches texels
+  // in vector code, where it loads a storage buffer lane by lane, component by component.
+  auto view = [&](VkBufferView& v, const Buffer& b, VkFormat format) {
+    VkBufferViewCreateInfo bv{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    bv.buffer = b.handle();
+    bv.format = format;
+    bv.range = VK_WHOLE_SIZE;
+    VK_CHECK(vkCreateBufferView(ctx_.device(), &bv, nullptr, &v));
+  };
+  view(texels_.instances, instances_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  view(texels_.instancesUint, instances_, VK_FORMAT_R32G32B32A32_UINT);
+  view(texels_.waveSamples, waveSamples_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  view(texels_.waveSamplesUint, waveSamples_, VK_FORMAT_R32G32B32A32_UINT);
+  view(texels_.impostorRows, impostorRows_, VK_FORMAT_R32G32B32A32_SFLOAT);
 
   const std::vector<gpu::InstanceStateGpu> states(capacity, gpu::InstanceStateGpu{});
   states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -323,6 +347,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   const VkDevice dev = ctx_.device();
   constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   constexpr VkDescriptorType kUbo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  constexpr VkDescriptorType kTexelBuffer = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
   constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
   // Only the skinning mode's own pipelines are created (each costs lavapipe milliseconds of
   // start-up); the other mode's layouts exist, and its sets, unused.
@@ -336,9 +361,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   };
   compute(cull_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
-           {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
+           {5, kTexelBuffer, kCs}, {6, kTexelBuffer, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
-           {15, kSsbo, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs}},
+           {15, kTexelBuffer, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs},
+           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
@@ -433,10 +459,11 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // (allocated when first used).
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 5 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
-  pci.poolSizeCount = 3;
+  pci.poolSizeCount = 4;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
   auto allocate = [&](VkDescriptorSetLayout layout) { return gpu::allocateSet(dev, pool_, layout); };
@@ -477,9 +504,10 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     s.skin = allocate(skin_.setLayout);
     const Buffer& frame = frames_.back();
     gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
-        .ssbo(waveSamples_).ssbo(instances_).ssbo(states_).ssbo(stencils_).ssbo(buckets_)
-        .ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
-        .ssbo(impostorRows_).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_).write(dev);
+        .texelsAt(5, texels_.waveSamples).texelsAt(6, texels_.instances).ssbo(states_).ssbo(stencils_)
+        .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
+        .texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
+        .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)

@@ -91,8 +91,8 @@ struct CrowdParts {
 
 class CrowdRenderer {
  public:
-  // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange,
-  // skeletons within VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The
+  // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange, the
+  // instances within maxTexelBufferElements (as texels), skeletons within VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The
   // constructor's precondition; the error says what to reduce.
   static Status checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                             const CrowdRenderOptions& options = {});
@@ -195,6 +195,10 @@ class CrowdRenderer {
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
+  // instances_, waveSamples_, impostorRows_ as texels of four floats or uints (culling, map pass).
+  struct {
+    VkBufferView instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
+  } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light
   std::vector<gpu::Buffer> countsReadback_;  // per frame in flight: counters + bucket records

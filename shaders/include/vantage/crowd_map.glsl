@@ -1,5 +1,5 @@
 // Placement, LOD choice and path mapping for crowd passes (crowd/reference.cpp on the CPU).
-// Needs: frame (CrowdFrameGpu), instances[], waveSamples[].
+// Needs: frame (CrowdFrameGpu), instanceTexel / instanceMatrix and waveTexels (crowd_map.comp).
 #include "vantage/local_camera.glsl"
 
 float projectedRadius(vec3 center, float radius) {
@@ -31,7 +31,9 @@ LocalCamera waveCamera(uint first, float s, out uint pathSample) {
   const uint i = min(uint(x), VANTAGE_WAVE_SAMPLES - 2u);
   const float f = x - float(i);
   pathSample = first + i;
-  const WaveSampleGpu a = waveSamples[first + i], b = waveSamples[first + i + 1u];
+  const int t = int(first + i) * 3;  // waveTexels: lookAtTime, directionDistance (farPose unused)
+  const WaveSampleGpu a = WaveSampleGpu(texelFetch(waveTexels, t), texelFetch(waveTexels, t + 1), uvec4(0u));
+  const WaveSampleGpu b = WaveSampleGpu(texelFetch(waveTexels, t + 3), texelFetch(waveTexels, t + 4), uvec4(0u));
   return LocalCamera(a.lookAtTime.xyz + f * (b.lookAtTime.xyz - a.lookAtTime.xyz),
                      normalize(a.directionDistance.xyz + f * (b.directionDistance.xyz - a.directionDistance.xyz)),
                      a.directionDistance.w + f * (b.directionDistance.w - a.directionDistance.w),
@@ -49,15 +51,15 @@ float wrapPi(float a) {
 LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch, out uint pathSample) {
   pathSample = arch.offsets2.z + VANTAGE_WAVE_SAMPLES - 1u;
   if (mapping == VANTAGE_MAPPING_WAVE) {
-    const vec4 shape = instances[index].shape;
+    const vec4 shape = instanceTexel(index, 8);
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
     const float phi = wrapPi(shape.w - frame.wave.x + shape.y);
     return waveCamera(arch.offsets2.z, clamp(0.5 - phi / shape.z, 0.0, 1.0), pathSample);
   }
-  const vec3 p = (instances[index].inverse * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
+  const vec3 p = (instanceMatrix(index, 4) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;
   const float d = length(offset);
   return LocalCamera(arch.defaultLookAt.xyz, d > 1e-6 ? offset / d : arch.fallbackDirection.xyz, d,
-                     frame.cameraPosition.w + instances[index].shape.y);
+                     frame.cameraPosition.w + instanceTexel(index, 8).y);
 }
