@@ -8,10 +8,13 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer DrawList { uvec2 drawList[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Quads { ImpostorQuadGpu quads[]; };
+// The draw list, quads and tiles as texels (impostor.glsl): lavapipe loads a storage buffer lane
+// by lane, component by component, but fetches texels in vector code.
+layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 per entry
+layout(set = 0, binding = 2) uniform samplerBuffer quadTexels;
 layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
-layout(std430, set = 0, binding = 4) readonly buffer Tiles { ImpostorTileGpu tiles[]; };
+layout(set = 0, binding = 4) uniform samplerBuffer tileTexels;
+layout(set = 0, binding = 5) uniform usamplerBuffer quadTexelsUint;
 
 layout(location = 0) out vec2 outUv;
 layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
@@ -22,8 +25,8 @@ layout(location = 1) out vec3 outTint;  // sRGB-encoded, as the atlas
 
 void main() {
   // Four corners per character (two indexed triangles), the bucket's characters in one instance.
-  const uvec2 entry = drawList[uint(gl_VertexIndex) / 4u];
-  const ImpostorQuadGpu q = quads[entry.y];
+  const uvec2 entry = texelFetch(drawListTexels, gl_VertexIndex / 4).xy;
+  const ImpostorQuadGpu q = impostorQuad(entry.y);
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
 
   const vec2 corners[4] = vec2[4](vec2(0.0, 1.0), vec2(1.0, 1.0), vec2(1.0, 0.0), vec2(0.0, 0.0));

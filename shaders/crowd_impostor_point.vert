@@ -7,10 +7,13 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer DrawList { uvec2 drawList[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Quads { ImpostorQuadGpu quads[]; };
+// The draw list, quads and tiles as texels (impostor.glsl): lavapipe loads a storage buffer lane
+// by lane, component by component, but fetches texels in vector code.
+layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 per entry
+layout(set = 0, binding = 2) uniform samplerBuffer quadTexels;
 layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
-layout(std430, set = 0, binding = 4) readonly buffer Tiles { ImpostorTileGpu tiles[]; };
+layout(set = 0, binding = 4) uniform samplerBuffer tileTexels;
+layout(set = 0, binding = 5) uniform usamplerBuffer quadTexelsUint;
 
 layout(location = 0) flat out vec4 outTile;   // the tile's uv corners: lo.xy, hi.xy
 layout(location = 1) flat out vec2 outScale;  // the square's side over the quad's width, height
@@ -22,7 +25,7 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list.
-  const ImpostorQuadGpu q = quads[drawList[gl_VertexIndex].y];
+  const ImpostorQuadGpu q = impostorQuad(texelFetch(drawListTexels, gl_VertexIndex).y);
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   const vec3 right = impostorRight(toCamera);
   vec4 rect;

@@ -173,12 +173,14 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                    std::to_string(b.bytes >> 20) + " MB of " + b.what + " in one buffer; " +
                    ctx.info().name + " allows " + std::to_string(range >> 20) +
                    " MB per storage buffer: use fewer characters"};
-  // Culling and the map pass read the instances as texels of 16 bytes (texels_).
-  const std::uint64_t texels = n * sizeof(gpu::InstanceGpu) / 16;
-  if (texels > ctx.limits().maxTexelBufferElements)
-    return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
-                 " texels of instance data in one texel buffer; " + ctx.info().name + " allows " +
-                 std::to_string(ctx.limits().maxTexelBufferElements) + ": use fewer characters"};
+  // Culling and the map pass read the instances as texels of 16 bytes, the impostors' vertex
+  // shaders the draw lists as texels of 8 (texels_).
+  for (const auto& [what, texels] : {std::pair{"instance data", n * sizeof(gpu::InstanceGpu) / 16},
+                                     std::pair{"draw lists", buckets * n}})
+    if (texels > ctx.limits().maxTexelBufferElements)
+      return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
+                   " texels of " + what + " in one texel buffer; " + ctx.info().name + " allows " +
+                   std::to_string(ctx.limits().maxTexelBufferElements) + ": use fewer characters"};
   if (options.impostors && poses * 64 > ctx.limits().maxImageDimension2D)
     return Error{std::to_string(poses) + " key poses in all: the impostor atlas would exceed " +
                  std::to_string(ctx.limits().maxImageDimension2D) + " pixels"};
@@ -207,7 +209,7 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   for (VkBufferView v : {texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
-                         texels_.impostorRows})
+                         texels_.impostorRows, texels_.drawList, texels_.quads, texels_.quadsUint, texels_.tiles})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
@@ -252,7 +254,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage | kTexels);
-    impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kStorage);
+    impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kStorage | kTexels);
     // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
     // a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -293,27 +295,13 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   vertices_ = gpu::uploadBuffer<gpu::CrowdVertexGpu>(ctx_, d.vertices, kStorage);
   indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage | kTexels);
-  // Culling and the map pass read these as texels (vec4 or uvec4 each): lavapipe fetches texels
-  // in vector code, where it loads a storage buffer lane by lane, component by component.
-  auto view = [&](VkBufferView& v, const Buffer& b, VkFormat format) {
-    VkBufferViewCreateInfo bv{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    bv.buffer = b.handle();
-    bv.format = format;
-    bv.range = VK_WHOLE_SIZE;
-    VK_CHECK(vkCreateBufferView(ctx_.device(), &bv, nullptr, &v));
-  };
-  view(texels_.instances, instances_, VK_FORMAT_R32G32B32A32_SFLOAT);
-  view(texels_.instancesUint, instances_, VK_FORMAT_R32G32B32A32_UINT);
-  view(texels_.waveSamples, waveSamples_, VK_FORMAT_R32G32B32A32_SFLOAT);
-  view(texels_.waveSamplesUint, waveSamples_, VK_FORMAT_R32G32B32A32_UINT);
-  view(texels_.impostorRows, impostorRows_, VK_FORMAT_R32G32B32A32_SFLOAT);
 
   const std::vector<gpu::InstanceStateGpu> states(capacity, gpu::InstanceStateGpu{});
   states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   stencils_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::StencilGpu),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu),
-                          kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+                          kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
@@ -329,7 +317,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   pointDraws_ = Buffer(ctx_, recordBytes,
                        kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
-  drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage,
+  drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage | kTexels,
                      MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
                   kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
@@ -341,6 +329,27 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryDomain::kDevice);
+  // Culling, the map pass and the impostors' vertex shaders read these as texels (four floats or
+  // uints each, the draw list's entries two uints): lavapipe fetches texels in vector code, where
+  // it loads a storage buffer lane by lane, component by component.
+  auto view = [&](VkBufferView& v, const Buffer& b, VkFormat format) {
+    VkBufferViewCreateInfo bv{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    bv.buffer = b.handle();
+    bv.format = format;
+    bv.range = VK_WHOLE_SIZE;
+    VK_CHECK(vkCreateBufferView(ctx_.device(), &bv, nullptr, &v));
+  };
+  view(texels_.instances, instances_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  view(texels_.instancesUint, instances_, VK_FORMAT_R32G32B32A32_UINT);
+  view(texels_.waveSamples, waveSamples_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  view(texels_.waveSamplesUint, waveSamples_, VK_FORMAT_R32G32B32A32_UINT);
+  view(texels_.impostorRows, impostorRows_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  if (atlas_) {
+    view(texels_.drawList, drawList_, VK_FORMAT_R32G32_UINT);
+    view(texels_.quads, impostorQuads_, VK_FORMAT_R32G32B32A32_SFLOAT);
+    view(texels_.quadsUint, impostorQuads_, VK_FORMAT_R32G32B32A32_UINT);
+    view(texels_.tiles, impostorTiles_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  }
 }
 
 void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
@@ -422,7 +431,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
 
   impostor_.device = dev;
   impostor_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSampler, kVs | kFs}, {4, kSsbo, kVs}});
+      dev, {{0, kUbo, kVs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kSampler, kVs | kFs},
+            {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}});
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -460,7 +470,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 5 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 13 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;
@@ -489,8 +499,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     *impostor = VK_NULL_HANDLE;
     if (!atlas_) return;
     *impostor = allocate(impostor_.setLayout);
-    gpu::DescriptorWriter{*impostor}.ubo(frame).ssbo(drawList_).ssbo(impostorQuads_)
-        .sampled(atlasSampler_, atlas_->image.view()).ssbo(impostorTiles_).write(dev);
+    gpu::DescriptorWriter{*impostor}.ubo(frame).texelsAt(1, texels_.drawList).texelsAt(2, texels_.quads)
+        .sampled(atlasSampler_, atlas_->image.view()).texelsAt(4, texels_.tiles).texelsAt(5, texels_.quadsUint)
+        .write(dev);
   };
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -645,12 +656,13 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
     vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchSkin));
   }
   stamp(cb, timestamps_, 5 * slot + 3);
-  // Palettes, draw lists and the compacted records feed the draw; everything may be copied out.
+  // Palettes, draw lists and the compacted records feed the draw (the impostors' vertex shaders
+  // read the draw list and quads as texels); everything may be copied out.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT |
                          VK_PIPELINE_STAGE_2_COPY_BIT,
-                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT |
-                         VK_ACCESS_2_TRANSFER_READ_BIT);
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT |
+                         VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
   // This frame's counts for the host (frameCounts), visible once the slot's fence is waited on.
   const VkBufferCopy counters{0, 0, sizeof(gpu::CrowdCountersGpu)};
   vkCmdCopyBuffer(cb, counters_.handle(), countsReadback_[slot].handle(), 1, &counters);

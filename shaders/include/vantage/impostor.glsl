@@ -1,5 +1,11 @@
 // Far characters (impostors): what crowd_impostor.vert (quads) and crowd_impostor_point.vert
-// (point sprites) share.
+// (point sprites) share. Needs: quadTexels, quadTexelsUint (ImpostorQuadGpu as 3 texels: center,
+// size as floats, tile as uints), tileTexels (ImpostorTileGpu, 1 texel each).
+
+ImpostorQuadGpu impostorQuad(uint slot) {
+  const int t = int(slot) * 3;
+  return ImpostorQuadGpu(texelFetch(quadTexels, t), texelFetch(quadTexels, t + 1), texelFetch(quadTexelsUint, t + 2));
+}
 
 // The quad's horizontal axis, facing `toCamera` (the quad turns about +Y only).
 vec3 impostorRight(vec3 toCamera) {
@@ -10,13 +16,13 @@ vec3 impostorRight(vec3 toCamera) {
 // What shows an impostor quad from a camera: the atlas tile of the yaw bin the camera is seen in
 // from the character (character space faces +Z), in the row of its key pose, cut to the part the
 // character covers (ImpostorTileGpu). `rect`: that part in the quad's frame (x0, y0, x1, y1, y
-// down); lo, hi: its uv corners. Needs: tiles (ImpostorTileGpu[]), the atlas's size (texels).
+// down); lo, hi: its uv corners. Needs: the atlas's size (texels).
 void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rect, out vec2 lo, out vec2 hi) {
   // Straight above the character the yaw is undefined: any bin will do, keep it defined.
   const float yaw = abs(toCamera.x) + abs(toCamera.z) > 1e-6 ? atan(toCamera.x, toCamera.z) - q.center.w : 0.0;
   const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
                             float(VANTAGE_IMPOSTOR_YAW_BINS)));
-  rect = tiles[q.tile.x * VANTAGE_IMPOSTOR_YAW_BINS + bin].rect;
+  rect = texelFetch(tileTexels, int(q.tile.x * VANTAGE_IMPOSTOR_YAW_BINS + bin));
   const float rows = atlasSize.y / atlasSize.x * float(VANTAGE_IMPOSTOR_YAW_BINS);
   const vec2 tileLo = vec2(float(bin), float(q.tile.x)) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
   const vec2 tileSize = vec2(1.0) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
