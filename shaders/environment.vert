@@ -6,7 +6,8 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { EnvironmentFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer Vertices { EnvironmentVertexGpu vertices[]; };
+// EnvironmentVertexGpu as texels (position, normal, colour): gpu::createTexelView says why.
+layout(set = 0, binding = 1) uniform samplerBuffer vertexTexels;
 
 #include "vantage/shadow.glsl"
 #include "vantage/srgb.glsl"
@@ -19,7 +20,9 @@ layout(location = 1) out vec3 outSunlit;
 layout(location = 2) out vec3 outShadowed;
 
 void main() {
-  const EnvironmentVertexGpu v = vertices[gl_VertexIndex];
+  const int t = 3 * gl_VertexIndex;
+  const EnvironmentVertexGpu v =
+      EnvironmentVertexGpu(texelFetch(vertexTexels, t), texelFetch(vertexTexels, t + 1), texelFetch(vertexTexels, t + 2));
   // Two-sided: the normal faces the viewer.
   vec3 n = v.normal.xyz;
   if (dot(n, frame.cameraPosition.xyz - v.position.xyz) < 0.0) n = -n;

@@ -166,6 +166,16 @@ void Image::release() {
   memory_ = VK_NULL_HANDLE;
 }
 
+VkBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format) {
+  VkBufferViewCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  ci.buffer = buffer.handle();
+  ci.format = format;
+  ci.range = VK_WHOLE_SIZE;
+  VkBufferView view;
+  VK_CHECK(vkCreateBufferView(device, &ci, nullptr, &view));
+  return view;
+}
+
 Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsageFlags usage) {
   if (ctx.unifiedMemory() && !bytes.empty()) {
     // Written in place: no staging copy, no submission (on lavapipe the copies and their first

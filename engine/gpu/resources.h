@@ -92,6 +92,12 @@ Buffer uploadBuffer(Context& ctx, std::span<const T> data, VkBufferUsageFlags us
   return uploadBuffer(ctx, std::as_bytes(data), usage);
 }
 
+// A view of all of `buffer` (created with UNIFORM_TEXEL_BUFFER usage) as texels of `format`, for
+// a uniform texel buffer descriptor (destroy with vkDestroyBufferView). On lavapipe a shader
+// fetches texels in vector code, where it loads a storage buffer lane by lane, component by
+// component: read-only data that every invocation reads is cheaper as texels.
+VkBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format);
+
 // Creates a sampled RGBA8 image from pixels and leaves it in SHADER_READ_ONLY_OPTIMAL. `format`:
 // _SRGB (samples decode to linear) or _UNORM (samples as stored).
 Image uploadImageRgba8(Context& ctx, std::uint32_t width, std::uint32_t height,

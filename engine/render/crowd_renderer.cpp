@@ -330,25 +330,19 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryDomain::kDevice);
   // Culling, the map pass and the impostors' vertex shaders read these as texels (four floats or
-  // uints each, the draw list's entries two uints): lavapipe fetches texels in vector code, where
-  // it loads a storage buffer lane by lane, component by component.
-  auto view = [&](VkBufferView& v, const Buffer& b, VkFormat format) {
-    VkBufferViewCreateInfo bv{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    bv.buffer = b.handle();
-    bv.format = format;
-    bv.range = VK_WHOLE_SIZE;
-    VK_CHECK(vkCreateBufferView(ctx_.device(), &bv, nullptr, &v));
-  };
-  view(texels_.instances, instances_, VK_FORMAT_R32G32B32A32_SFLOAT);
-  view(texels_.instancesUint, instances_, VK_FORMAT_R32G32B32A32_UINT);
-  view(texels_.waveSamples, waveSamples_, VK_FORMAT_R32G32B32A32_SFLOAT);
-  view(texels_.waveSamplesUint, waveSamples_, VK_FORMAT_R32G32B32A32_UINT);
-  view(texels_.impostorRows, impostorRows_, VK_FORMAT_R32G32B32A32_SFLOAT);
+  // uints each, the draw list's entries two uints; gpu::createTexelView says why).
+  const VkDevice dev = ctx_.device();
+  constexpr VkFormat kFloats = VK_FORMAT_R32G32B32A32_SFLOAT, kUints = VK_FORMAT_R32G32B32A32_UINT;
+  texels_.instances = gpu::createTexelView(dev, instances_, kFloats);
+  texels_.instancesUint = gpu::createTexelView(dev, instances_, kUints);
+  texels_.waveSamples = gpu::createTexelView(dev, waveSamples_, kFloats);
+  texels_.waveSamplesUint = gpu::createTexelView(dev, waveSamples_, kUints);
+  texels_.impostorRows = gpu::createTexelView(dev, impostorRows_, kFloats);
   if (atlas_) {
-    view(texels_.drawList, drawList_, VK_FORMAT_R32G32_UINT);
-    view(texels_.quads, impostorQuads_, VK_FORMAT_R32G32B32A32_SFLOAT);
-    view(texels_.quadsUint, impostorQuads_, VK_FORMAT_R32G32B32A32_UINT);
-    view(texels_.tiles, impostorTiles_, VK_FORMAT_R32G32B32A32_SFLOAT);
+    texels_.drawList = gpu::createTexelView(dev, drawList_, VK_FORMAT_R32G32_UINT);
+    texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
+    texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
+    texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
   }
 }
 

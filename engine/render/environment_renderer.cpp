@@ -54,13 +54,14 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   for (const gpu::EnvironmentVertexGpu& v : verts) positions_.push_back(glm::vec3(v.position));
   triangles_ = indices;
   if (verts.empty()) verts.resize(1);
-  vertices_ = gpu::uploadBuffer<gpu::EnvironmentVertexGpu>(ctx, verts, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  vertices_ = gpu::uploadBuffer<gpu::EnvironmentVertexGpu>(ctx, verts, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+  vertexTexels_ = gpu::createTexelView(dev, vertices_, VK_FORMAT_R32G32B32A32_SFLOAT);
   uploadChunks(std::vector<bool>(indexCount_ / 3, true));
 
   constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT, kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
   scenery_.device = dev;
   scenery_.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVs | kFs},
-                                                  {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kVs},
+                                                  {1, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kVs},
                                                   {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
   scenery_.layout = gpu::createPipelineLayout(dev, scenery_.setLayout, 0, 0);
   gpu::GraphicsPipelineDesc desc;
@@ -80,7 +81,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
 
   const auto slots = std::uint32_t(shadowMaps.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, slots},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = slots;
@@ -91,7 +92,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
     frames_.emplace_back(ctx, sizeof(gpu::EnvironmentFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
     const VkDescriptorSet set = gpu::allocateSet(dev, pool_, scenery_.setLayout);
-    gpu::DescriptorWriter{set}.ubo(frames_.back()).ssbo(vertices_)
+    gpu::DescriptorWriter{set}.ubo(frames_.back()).texelsAt(1, vertexTexels_)
         .sampledAt(2, shadowSampler, shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
         .write(dev);
     sets_.push_back(set);
@@ -103,6 +104,7 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
 EnvironmentRenderer::~EnvironmentRenderer() {
   // The owner retires every frame that used these resources before destroying the renderer.
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
+  vkDestroyBufferView(ctx_.device(), vertexTexels_, nullptr);
   for (auto& byCulling : pipelines_)
     for (VkPipeline p : byCulling) vkDestroyPipeline(ctx_.device(), p, nullptr);
   scenery_.destroy();

@@ -84,6 +84,7 @@ class EnvironmentRenderer {
   std::vector<std::vector<Draw>> draws_;  // per slot: neighbouring chunks in view, merged
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;
+  VkBufferView vertexTexels_ = VK_NULL_HANDLE;  // vertices_ as texels (three per vertex)
   std::vector<gpu::Buffer> frames_;
   gpu::PipelineSet scenery_;  // its layouts; the pipelines are these, all with its layout:
   VkPipeline pipelines_[2][2] = {};  // [shadowed: looks up the shadow map][two-sided: no culling]

@@ -11,6 +11,16 @@
 
 namespace vantage::render {
 
+Status SceneRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd, const Character* scenery) {
+  VANTAGE_RETURN_IF_ERROR(CrowdRenderer::checkLimits(ctx, crowd));
+  const std::uint64_t texels = scenery ? 3 * std::uint64_t(scenery->vertices.size()) : 0;
+  if (texels > ctx.limits().maxTexelBufferElements)
+    return Error{"the scenery's " + std::to_string(scenery->vertices.size()) + " vertices need " +
+                 std::to_string(texels) + " texels in one texel buffer; " + ctx.info().name + " allows " +
+                 std::to_string(ctx.limits().maxTexelBufferElements) + ": use simpler scenery"};
+  return Ok{};
+}
+
 SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Character* scenery,
                              VkFormat colorFormat, VkFormat depthFormat,
                              std::uint32_t framesInFlight, const SceneRenderOptions& options)

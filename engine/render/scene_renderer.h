@@ -53,8 +53,11 @@ struct SceneFrameSettings {
 
 class SceneRenderer {
  public:
-  // `crowd` and `scenery` (may be null) must outlive the renderer. Precondition as
-  // CrowdRenderer's: CrowdRenderer::checkLimits(ctx, crowd).
+  // Whether this device can draw `crowd` (CrowdRenderer::checkLimits) and `scenery` (may be null;
+  // its vertices, three texels each, within maxTexelBufferElements). The constructor's
+  // precondition; the error says what to reduce.
+  static Status checkLimits(const gpu::Context& ctx, const Crowd& crowd, const Character* scenery);
+  // `crowd` and `scenery` (may be null) must outlive the renderer.
   SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Character* scenery, VkFormat colorFormat,
                 VkFormat depthFormat, std::uint32_t framesInFlight, const SceneRenderOptions& options = {});
   ~SceneRenderer();

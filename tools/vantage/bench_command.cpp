@@ -407,7 +407,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     if (auto st = scene.layout(crowd, count); !st)
       return std::fprintf(stderr, "error: %s: %s\n", args->positional[0].c_str(), st.error().message.c_str()),
              kExitBadInput;
-    if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st)
+    if (auto st = render::SceneRenderer::checkLimits(gpu, crowd, scene.stadium); !st)
       return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   }
   startup.layout = msSince(processStart);

@@ -117,7 +117,7 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
     if (!v) return std::fprintf(stderr, "vantage render: %s\n", v.error().message.c_str()), kExitUsage;
     extent = {v->width, v->height};
   }
-  if (auto st = render::CrowdRenderer::checkLimits(gpu, scene.crowd); !st)
+  if (auto st = render::SceneRenderer::checkLimits(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr); !st)
     return std::fprintf(stderr, "error: %s: %s\n", input.c_str(), st.error().message.c_str()), kExitBadInput;
   if (FrameSink::singlePng(out) && frames != 1)
     return std::fprintf(stderr, "vantage render: --out %s holds one frame; %u frames need a numbered "

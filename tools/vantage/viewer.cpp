@@ -210,7 +210,7 @@ using ViewUi = std::function<ViewFrame(VkExtent2D, float dt, const render::Crowd
 // the widgets and picks the camera, then the frame is drawn and the UI recorded on top.
 int runViewer(gpu::Context& gpu, GLFWwindow* window, const Crowd& crowd, const Character* scenery,
               const render::SceneRenderOptions& renderOptions, const ViewerOptions& options, const ViewUi& ui) {
-  if (auto st = render::CrowdRenderer::checkLimits(gpu, crowd); !st) return inputError(st.error());
+  if (auto st = render::SceneRenderer::checkLimits(gpu, crowd, scenery); !st) return inputError(st.error());
   auto swapchain = gpu::Swapchain::create(gpu, window);
   if (!swapchain) return inputError(swapchain.error());
   gpu::Swapchain& sc = **swapchain;
