@@ -18,7 +18,7 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
 layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 18) writeonly buffer VisibleList { uint visibleList[]; };
-// instances[] as texels (crowd_map.comp): InstanceGpu's bound is its texel 11.
+// instances[] as texels (gpu_types.h, VANTAGE_INSTANCE_TEXELS): the bound is texel 11.
 layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
 
 void main() {
@@ -27,7 +27,7 @@ void main() {
   // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
   // is a gather (and every store dear). The world bound against the six planes (conservative);
   // a culled instance stores nothing unless it just left the view.
-  const vec4 bound = texelFetch(instanceTexels, int(index) * 12 + 11);
+  const vec4 bound = texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + 11);
   // Culling off (counts.w 0) folds into the test, not a branch of its own (docs/OVERVIEW.md, shaders/).
   bool visible = true;
   for (int p = 0; p < 6; ++p)

@@ -30,14 +30,14 @@ layout(push_constant) uniform Push { CrowdCullPush push; };
 // The static per-instance, wave-path and atlas-row data as texels (float and uint views of the
 // same bytes), not storage buffers: lavapipe loads a storage buffer lane by lane, component by
 // component, but fetches texels in vector code (the compute passes of 100,000 characters:
-// 16.2-17.0 -> 10.4-10.6 ms). InstanceGpu is 12 texels (placement 0-3, inverse 4-7, shape 8,
-// info 9, tint 10, bound 11), WaveSampleGpu 3, ImpostorRowGpu 2.
+// 16.2-17.0 -> 10.4-10.6 ms). InstanceGpu: VANTAGE_INSTANCE_TEXELS (gpu_types.h says which is
+// which); WaveSampleGpu 3, ImpostorRowGpu 2 (their vec4s in order).
 layout(set = 0, binding = 5) uniform samplerBuffer waveTexels;
 layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
 layout(set = 0, binding = 15) uniform samplerBuffer rowTexels;
 layout(set = 0, binding = 19) uniform usamplerBuffer instanceTexelsUint;
 layout(set = 0, binding = 20) uniform usamplerBuffer waveTexelsUint;
-vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * 12 + texel); }
+vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 mat4 instanceMatrix(uint index, int first) {
   return mat4(instanceTexel(index, first), instanceTexel(index, first + 1), instanceTexel(index, first + 2),
               instanceTexel(index, first + 3));
@@ -67,7 +67,7 @@ void main() {
   if (slot >= counters.visible.x) return;
   const uint index = visibleList[slot];
   const vec4 bound = instanceTexel(index, 11);
-  const uvec4 info = texelFetch(instanceTexelsUint, int(index) * 12 + 9);
+  const uvec4 info = texelFetch(instanceTexelsUint, int(index) * VANTAGE_INSTANCE_TEXELS + 9);
   const mat4 placement = instanceMatrix(index, 0);
 
   const CrowdArchetypeGpu arch = archetypes[info.x];

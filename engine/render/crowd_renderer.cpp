@@ -175,7 +175,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                    " MB per storage buffer: use fewer characters"};
   // Culling and the map pass read the instances as texels of 16 bytes, the impostors' vertex
   // shaders the draw lists as texels of 8 (texels_).
-  for (const auto& [what, texels] : {std::pair{"instance data", n * sizeof(gpu::InstanceGpu) / 16},
+  for (const auto& [what, texels] : {std::pair{"instance data", n * VANTAGE_INSTANCE_TEXELS},
                                      std::pair{"draw lists", buckets * n}})
     if (texels > ctx.limits().maxTexelBufferElements)
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +

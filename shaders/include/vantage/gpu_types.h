@@ -183,6 +183,13 @@ struct InstanceGpu {
                      // xyz centre, w radius; culling reads only this for characters it drops
 };
 VANTAGE_CHECK_LAYOUT(InstanceGpu, 192);
+// Culling and the map pass fetch an instance as texels of 16 bytes (crowd_map.comp): placement
+// 0-3, inverse 4-7, shape 8, info 9, tint 10, bound 11.
+#define VANTAGE_INSTANCE_TEXELS 12
+VANTAGE_CHECK_OFFSET(InstanceGpu, shape, 8 * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, info, 9 * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, tint, 10 * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, bound, 11 * 16);
 
 // Persistent per instance across frames: a culled character keeps its local camera.
 struct InstanceStateGpu {
