@@ -92,8 +92,9 @@ struct CrowdParts {
 class CrowdRenderer {
  public:
   // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange, the
-  // instances within maxTexelBufferElements (as texels), skeletons within VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The
-  // constructor's precondition; the error says what to reduce.
+  // instances and draw lists within maxTexelBufferElements (as texels), skeletons within
+  // VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The constructor's
+  // precondition; the error says what to reduce.
   static Status checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                             const CrowdRenderOptions& options = {});
 
