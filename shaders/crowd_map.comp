@@ -10,7 +10,6 @@
 layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
 layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
@@ -31,7 +30,9 @@ layout(push_constant) uniform Push { CrowdCullPush push; };
 // same bytes), not storage buffers: lavapipe loads a storage buffer lane by lane, component by
 // component, but fetches texels in vector code (the compute passes of 100,000 characters:
 // 16.2-17.0 -> 10.4-10.6 ms). InstanceGpu: VANTAGE_INSTANCE_TEXELS (gpu_types.h says which is
-// which); WaveSampleGpu 3, ImpostorRowGpu 2 (their vec4s in order).
+// which); CrowdArchetypeGpu 8, WaveSampleGpu 3, ImpostorRowGpu 2 (their vec4s in order).
+layout(set = 0, binding = 1) uniform usamplerBuffer archetypeTexelsUint;
+layout(set = 0, binding = 21) uniform samplerBuffer archetypeTexels;
 layout(set = 0, binding = 5) uniform samplerBuffer waveTexels;
 layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
 layout(set = 0, binding = 15) uniform samplerBuffer rowTexels;
@@ -70,7 +71,11 @@ void main() {
   const uvec4 info = texelFetch(instanceTexelsUint, int(index) * VANTAGE_INSTANCE_TEXELS + 9);
   const mat4 placement = instanceMatrix(index, 0);
 
-  const CrowdArchetypeGpu arch = archetypes[info.x];
+  const int a = int(info.x) * 8;  // CrowdArchetypeGpu: four uvec4s, then four vec4s
+  const CrowdArchetypeGpu arch = CrowdArchetypeGpu(
+      texelFetch(archetypeTexelsUint, a), texelFetch(archetypeTexelsUint, a + 1), texelFetch(archetypeTexelsUint, a + 2),
+      texelFetch(archetypeTexelsUint, a + 3), texelFetch(archetypeTexels, a + 4), texelFetch(archetypeTexels, a + 5),
+      texelFetch(archetypeTexels, a + 6), texelFetch(archetypeTexels, a + 7));
   const uvec4 state = states[index].info;
 
   const uint lod = chooseLod(projectedRadius(bound.xyz, bound.w), state.z != 0u ? state.x : 0u, arch.stencil.z);

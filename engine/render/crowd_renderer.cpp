@@ -208,7 +208,7 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
-  for (VkBufferView v : {texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
+  for (VkBufferView v : {texels_.archetypes, texels_.archetypesUint, texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
                          texels_.impostorRows, texels_.drawList, texels_.quads, texels_.quadsUint, texels_.tiles})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -284,7 +284,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                          glm::uvec4(in.archetype, static_cast<std::uint32_t>(in.mapping), 0, 0),
                          glm::vec4(in.tint, 1.0f), glm::vec4(bound.center, bound.radius)});
   }
-  archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage);
+  archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage | kTexels);
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
   stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);
   hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
@@ -333,6 +333,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   // uints each, the draw list's entries two uints; gpu::createTexelView says why).
   const VkDevice dev = ctx_.device();
   constexpr VkFormat kFloats = VK_FORMAT_R32G32B32A32_SFLOAT, kUints = VK_FORMAT_R32G32B32A32_UINT;
+  texels_.archetypes = gpu::createTexelView(dev, archetypes_, kFloats);
+  texels_.archetypesUint = gpu::createTexelView(dev, archetypes_, kUints);
   texels_.instances = gpu::createTexelView(dev, instances_, kFloats);
   texels_.instancesUint = gpu::createTexelView(dev, instances_, kUints);
   texels_.waveSamples = gpu::createTexelView(dev, waveSamples_, kFloats);
@@ -363,11 +365,11 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
     if (used) p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
   };
   compute(cull_,
-          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+          {{0, kUbo, kCs}, {1, kTexelBuffer, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
            {5, kTexelBuffer, kCs}, {6, kTexelBuffer, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
            {15, kTexelBuffer, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs},
-           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}},
+           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
@@ -464,7 +466,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 13 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 15 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;
@@ -508,11 +510,12 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     s.blend = allocate(blend_.setLayout);
     s.skin = allocate(skin_.setLayout);
     const Buffer& frame = frames_.back();
-    gpu::DescriptorWriter{s.cull}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
+    gpu::DescriptorWriter{s.cull}.ubo(frame).texelsAt(1, texels_.archetypesUint).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
         .texelsAt(5, texels_.waveSamples).texelsAt(6, texels_.instances).ssbo(states_).ssbo(stencils_)
         .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
         .texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
-        .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint).write(dev);
+        .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
+        .texelsAt(21, texels_.archetypes).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)

@@ -196,11 +196,11 @@ class CrowdRenderer {
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
-  // Buffers read as texels of four floats or uints (culling and the map pass: instances_,
-  // waveSamples_, impostorRows_; the impostors' vertex shaders: drawList_ (two uints),
-  // impostorQuads_, impostorTiles_, with an atlas only).
+  // Buffers read as texels of four floats or uints (culling and the map pass: archetypes_,
+  // instances_, waveSamples_, impostorRows_; the impostors' vertex shaders: drawList_ (two
+  // uints), impostorQuads_, impostorTiles_, with an atlas only).
   struct {
-    VkBufferView instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
+    VkBufferView archetypes, archetypesUint, instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
     VkBufferView drawList, quads, quadsUint, tiles;
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
