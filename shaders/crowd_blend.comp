@@ -10,8 +10,6 @@ layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 1) readonly buffer Archetypes { CrowdArchetypeGpu archetypes[]; };
-layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Poses { JointTransformGpu poses[]; };
 layout(std430, set = 0, binding = 5) readonly buffer Parents { uint parents[]; };
 layout(std430, set = 0, binding = 6) readonly buffer Entries { PaletteEntryGpu paletteEntries[]; };
@@ -24,6 +22,7 @@ layout(std430, set = 0, binding = 12) readonly buffer States { InstanceStateGpu 
 layout(std430, set = 0, binding = 13) readonly buffer Hull { uvec4 hull[]; };
 layout(std430, set = 0, binding = 14) readonly buffer BlendList { uint blendList[]; };
 
+#include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
 
 mat4 toMatrix(vec4 q, vec3 t, vec3 s) {
@@ -56,14 +55,14 @@ void main() {
   for (uint i = 0u; i < s.header.x; ++i) {
     const float weight = uintBitsToFloat(s.entries[i].z), beta = uintBitsToFloat(s.entries[i].w);
     if (weight <= 0.0) continue;
-    const KeyViewGpu k = keyViews[arch.offsets.x + s.entries[i].x];
+    const KeyViewGpu k = keyViewAt(arch.offsets.x + s.entries[i].x);
     const uint st = k.stations.x + s.entries[i].y;
     if (beta < 1.0) {
-      termPose[n] = floatBitsToUint(stations[st].distancePose.y);
+      termPose[n] = floatBitsToUint(stationAt(st).distancePose.y);
       termWeight[n++] = weight * (1.0 - beta);
     }
     if (beta > 0.0 && s.entries[i].y + 1u < k.stations.y) {
-      termPose[n] = floatBitsToUint(stations[st + 1u].distancePose.y);
+      termPose[n] = floatBitsToUint(stationAt(st + 1u).distancePose.y);
       termWeight[n++] = weight * beta;
     }
   }

@@ -10,8 +10,6 @@
 layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 2) readonly buffer KeyViews { KeyViewGpu keyViews[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Stations { StationGpu stations[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Hull { uvec4 hull[]; };
 layout(std430, set = 0, binding = 7) buffer States { InstanceStateGpu states[]; };
 layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu stencils[]; };
@@ -46,6 +44,7 @@ mat4 instanceMatrix(uint index, int first) {
 
 #include "vantage/crowd_map.glsl"
 #include "vantage/srgb.glsl"
+#include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
 
 // A far character at most lodPixels.w tall whose square lies wholly in view is drawn as one point

@@ -208,7 +208,8 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
-  for (VkBufferView v : {texels_.archetypes, texels_.archetypesUint, texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
+  for (VkBufferView v : {texels_.archetypes, texels_.archetypesUint, texels_.keyViews, texels_.keyViewsUint,
+                         texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
                          texels_.impostorRows, texels_.drawList, texels_.quads, texels_.quadsUint, texels_.tiles})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -285,8 +286,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                          glm::vec4(in.tint, 1.0f), glm::vec4(bound.center, bound.radius)});
   }
   archetypes_ = gpu::uploadBuffer<gpu::CrowdArchetypeGpu>(ctx_, d.archetypes, kStorage | kTexels);
-  keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kStorage);
-  stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kStorage);
+  keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kTexels);
+  stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kTexels);
   hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
   waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kStorage | kTexels);
   poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
@@ -335,6 +336,9 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   constexpr VkFormat kFloats = VK_FORMAT_R32G32B32A32_SFLOAT, kUints = VK_FORMAT_R32G32B32A32_UINT;
   texels_.archetypes = gpu::createTexelView(dev, archetypes_, kFloats);
   texels_.archetypesUint = gpu::createTexelView(dev, archetypes_, kUints);
+  texels_.keyViews = gpu::createTexelView(dev, keyViews_, kFloats);
+  texels_.keyViewsUint = gpu::createTexelView(dev, keyViews_, kUints);
+  texels_.stationsUint = gpu::createTexelView(dev, stations_, kUints);
   texels_.instances = gpu::createTexelView(dev, instances_, kFloats);
   texels_.instancesUint = gpu::createTexelView(dev, instances_, kUints);
   texels_.waveSamples = gpu::createTexelView(dev, waveSamples_, kFloats);
@@ -365,20 +369,21 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
     if (used) p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
   };
   compute(cull_,
-          {{0, kUbo, kCs}, {1, kTexelBuffer, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+          {{0, kUbo, kCs}, {1, kTexelBuffer, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
            {5, kTexelBuffer, kCs}, {6, kTexelBuffer, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
            {15, kTexelBuffer, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs},
-           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}},
+           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}, {5, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
-          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+          {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
            {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs}},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
+           {22, kTexelBuffer, kCs}},
           0, shaders::crowd_blend_comp);
   compute(skin_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
@@ -466,7 +471,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 15 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 21 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;
@@ -510,17 +515,19 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     s.blend = allocate(blend_.setLayout);
     s.skin = allocate(skin_.setLayout);
     const Buffer& frame = frames_.back();
-    gpu::DescriptorWriter{s.cull}.ubo(frame).texelsAt(1, texels_.archetypesUint).ssbo(keyViews_).ssbo(stations_).ssbo(hull_)
+    gpu::DescriptorWriter{s.cull}.ubo(frame).texelsAt(1, texels_.archetypesUint).texelsAt(2, texels_.keyViews)
+        .texelsAt(3, texels_.stationsUint).ssbo(hull_)
         .texelsAt(5, texels_.waveSamples).texelsAt(6, texels_.instances).ssbo(states_).ssbo(stencils_)
         .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
         .texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
-        .texelsAt(21, texels_.archetypes).write(dev);
+        .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).write(dev);
-    gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).ssbo(keyViews_).ssbo(stations_).ssbo(poses_)
-        .ssbo(parents_).ssbo(entries_).ssbo(stencils_).ssbo(counters_).ssbo(instances_)
-        .ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_).ssbo(blendList_).write(dev);
+    gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
+        .texelsAt(3, texels_.stationsUint).ssbo(poses_).ssbo(parents_).ssbo(entries_).ssbo(stencils_)
+        .ssbo(counters_).ssbo(instances_).ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_)
+        .ssbo(blendList_).texelsAt(22, texels_.keyViewsUint).write(dev);
     gpu::DescriptorWriter{s.skin}.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(palettes_).ssbo(bucketInfo_)
         .ssbo(slots_).ssbo(counters_).ssbo(skinned_).ssbo(blendList_).write(dev);
     graphicsSets(frame, shadows() ? options_.shadowMaps[i] : VK_NULL_HANDLE, &s.draw, &s.drawSkinned,

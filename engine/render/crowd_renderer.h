@@ -197,10 +197,12 @@ class CrowdRenderer {
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   // Buffers read as texels of four floats or uints (culling and the map pass: archetypes_,
-  // instances_, waveSamples_, impostorRows_; the impostors' vertex shaders: drawList_ (two
-  // uints), impostorQuads_, impostorTiles_, with an atlas only).
+  // instances_, waveSamples_, impostorRows_; they and the blend pass: keyViews_, stations_; the
+  // impostors' vertex shaders: drawList_ (two uints), impostorQuads_, impostorTiles_, with an
+  // atlas only).
   struct {
-    VkBufferView archetypes, archetypesUint, instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
+    VkBufferView archetypes, archetypesUint, keyViews, keyViewsUint, stationsUint;
+    VkBufferView instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
     VkBufferView drawList, quads, quadsUint, tiles;
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight

@@ -1,33 +1,33 @@
 // The view-space stencil on the GPU: viewspace/stencil.cpp, statement for statement (the
 // metric, r closest keys with index tie-break, Franke-Little / plain inverse-distance /
-// barycentric weights, station brackets). Needs frame (CrowdFrameGpu), keyViews[], stations[]
-// and hull[].
+// barycentric weights, station brackets). Needs frame (CrowdFrameGpu), keyViewAt() and
+// stationAt() (view_space_texels.glsl) and hull[].
 #include "vantage/local_camera.glsl"
 
 const float kAtKey = 1e-6;
 
 float keyMetric(CrowdArchetypeGpu arch, uint k, LocalCamera cam) {
-  const KeyViewGpu v = keyViews[k];
+  const KeyViewGpu v = keyViewAt(k);
   const vec3 d = (cam.lookAt - v.lookAtTime.xyz) - (cam.direction - v.direction.xyz);
   const float dt = arch.params.x * (cam.time - v.lookAtTime.w);
   return sqrt(dot(d, d) + dt * dt);
 }
 
 void bracketStation(uint k, LocalCamera cam, out uint station, out float beta) {
-  const KeyViewGpu v = keyViews[k];
+  const KeyViewGpu v = keyViewAt(k);
   const float projected = cam.distance * dot(cam.direction, v.direction.xyz);
   const uint first = v.stations.x, count = v.stations.y;
   station = 0u;
   beta = 0.0;
-  if (count == 1u || projected <= stations[first].distancePose.x) return;
-  if (projected >= stations[first + count - 1u].distancePose.x) {
+  if (count == 1u || projected <= stationAt(first).distancePose.x) return;
+  if (projected >= stationAt(first + count - 1u).distancePose.x) {
     station = count - 1u;
     return;
   }
   uint l = 0u;
-  while (l + 2u < count && projected >= stations[first + l + 1u].distancePose.x) ++l;
+  while (l + 2u < count && projected >= stationAt(first + l + 1u).distancePose.x) ++l;
   station = l;
-  const float d0 = stations[first + l].distancePose.x, d1 = stations[first + l + 1u].distancePose.x;
+  const float d0 = stationAt(first + l).distancePose.x, d1 = stationAt(first + l + 1u).distancePose.x;
   beta = (projected - d0) / (d1 - d0);
 }
 
@@ -84,9 +84,9 @@ void barycentricWeights(CrowdArchetypeGpu arch, LocalCamera cam, inout StencilGp
   uvec3 tri = hull[arch.offsets.w].xyz;
   for (uint t = 0u; t < arch.counts.w; ++t) {
     const uvec3 h = hull[arch.offsets.w + t].xyz;
-    const vec3 a = -keyViews[base + h.x].direction.xyz;
-    const vec3 e1 = -keyViews[base + h.y].direction.xyz - a;
-    const vec3 e2 = -keyViews[base + h.z].direction.xyz - a;
+    const vec3 a = -keyViewAt(base + h.x).direction.xyz;
+    const vec3 e1 = -keyViewAt(base + h.y).direction.xyz - a;
+    const vec3 e2 = -keyViewAt(base + h.z).direction.xyz - a;
     const vec3 p = cross(dir, e2);
     const float det = dot(e1, p);
     if (det >= -1e-15) continue;
@@ -150,7 +150,7 @@ uint nearestKeyPose(CrowdArchetypeGpu arch, LocalCamera cam, uint keys) {
   uint station;
   float beta;
   bracketStation(arch.offsets.x + best, cam, station, beta);
-  const KeyViewGpu k = keyViews[arch.offsets.x + best];
+  const KeyViewGpu k = keyViewAt(arch.offsets.x + best);
   if (beta > 0.5 && station + 1u < k.stations.y) ++station;
-  return floatBitsToUint(stations[k.stations.x + station].distancePose.y);
+  return floatBitsToUint(stationAt(k.stations.x + station).distancePose.y);
 }
