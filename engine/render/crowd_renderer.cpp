@@ -209,8 +209,9 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
 CrowdRenderer::~CrowdRenderer() {
   vkDestroySampler(ctx_.device(), atlasSampler_, nullptr);
   for (VkBufferView v : {texels_.archetypes, texels_.archetypesUint, texels_.keyViews, texels_.keyViewsUint,
-                         texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples, texels_.waveSamplesUint,
-                         texels_.impostorRows, texels_.drawList, texels_.quads, texels_.quadsUint, texels_.tiles})
+                         texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples,
+                         texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
+                         texels_.quadsUint, texels_.tiles})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
@@ -254,8 +255,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
-    impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kStorage | kTexels);
-    impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kStorage | kTexels);
+    impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kTexels);
+    impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kTexels);
     // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
     // a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -269,8 +270,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     quadIndices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, quads, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
-    impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kStorage | kTexels, MemoryDomain::kDevice);
-    impostorTiles_ = Buffer(ctx_, sizeof(gpu::ImpostorTileGpu), kStorage, MemoryDomain::kDevice);
+    impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
   }
   skinnedCapacity_ = !compute ? 0
                      : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
@@ -289,7 +289,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   keyViews_ = gpu::uploadBuffer<gpu::KeyViewGpu>(ctx_, d.keyViews, kTexels);
   stations_ = gpu::uploadBuffer<gpu::StationGpu>(ctx_, d.stations, kTexels);
   hull_ = gpu::uploadBuffer<glm::uvec4>(ctx_, d.hull, kStorage);
-  waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kStorage | kTexels);
+  waveSamples_ = gpu::uploadBuffer<gpu::WaveSampleGpu>(ctx_, d.waveSamples, kTexels);
   poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
   parents_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.parents, kStorage);
   entries_ = gpu::uploadBuffer<gpu::PaletteEntryGpu>(ctx_, d.entries, kStorage);
@@ -330,8 +330,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryDomain::kDevice);
-  // Culling, the map pass and the impostors' vertex shaders read these as texels (four floats or
-  // uints each, the draw list's entries two uints; gpu::createTexelView says why).
+  // Culling, the map and blend passes and the impostors' vertex shaders read these as texels (four
+  // floats or uints each, the draw list's entries two uints; gpu::createTexelView says why).
   const VkDevice dev = ctx_.device();
   constexpr VkFormat kFloats = VK_FORMAT_R32G32B32A32_SFLOAT, kUints = VK_FORMAT_R32G32B32A32_UINT;
   texels_.archetypes = gpu::createTexelView(dev, archetypes_, kFloats);

@@ -117,7 +117,8 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
     if (!v) return std::fprintf(stderr, "vantage render: %s\n", v.error().message.c_str()), kExitUsage;
     extent = {v->width, v->height};
   }
-  if (auto st = render::SceneRenderer::checkLimits(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr); !st)
+  const Character* scenery = scene.hasStadium ? &scene.stadium : nullptr;
+  if (auto st = render::SceneRenderer::checkLimits(gpu, scene.crowd, scenery); !st)
     return std::fprintf(stderr, "error: %s: %s\n", input.c_str(), st.error().message.c_str()), kExitBadInput;
   if (FrameSink::singlePng(out) && frames != 1)
     return std::fprintf(stderr, "vantage render: --out %s holds one frame; %u frames need a numbered "
@@ -129,7 +130,7 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   render::SceneRenderOptions ro;
   ro.lighting = scene.lighting;
   ro.lod = scene.lod;
-  render::SceneRenderer sceneRenderer(gpu, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr,
+  render::SceneRenderer sceneRenderer(gpu, scene.crowd, scenery,
                                       render::kOffscreenColorFormat, render::kDepthFormat, ring.size(), ro);
   render::CrowdRenderer& renderer = sceneRenderer.crowd();
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
