@@ -5,10 +5,14 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer Vertices { CrowdVertexGpu vertices[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Instances { InstanceGpu instances[]; };
-layout(std430, set = 0, binding = 3) readonly buffer DrawList { uvec2 drawList[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Palettes { mat4 palettes[]; };
+// Everything as texels (gpu::createTexelView says why): CrowdVertexGpu as 4 (position, normal,
+// weights as floats, joints as uints), InstanceGpu as VANTAGE_INSTANCE_TEXELS, a draw-list
+// entry as one uvec2, a palette matrix as 4 columns.
+layout(set = 0, binding = 1) uniform samplerBuffer vertexTexels;
+layout(set = 0, binding = 2) uniform samplerBuffer instanceTexels;
+layout(set = 0, binding = 3) uniform usamplerBuffer drawListTexels;
+layout(set = 0, binding = 4) uniform samplerBuffer paletteTexels;
+layout(set = 0, binding = 5) uniform usamplerBuffer vertexTexelsUint;
 
 // false: the raster-ceiling variant of `vantage bench` (same triangles, no skinning).
 layout(constant_id = 0) const bool kSkin = true;
@@ -19,11 +23,16 @@ layout(location = 2) out vec3 outColor;
 
 #include "vantage/lod_colors.glsl"
 
+mat4 texelMatrix(samplerBuffer texels, int first) {
+  return mat4(texelFetch(texels, first), texelFetch(texels, first + 1), texelFetch(texels, first + 2),
+              texelFetch(texels, first + 3));
+}
 
 void main() {
-  const uvec2 entry = drawList[gl_InstanceIndex];
-  const InstanceGpu inst = instances[entry.x];
-  const CrowdVertexGpu v = vertices[gl_VertexIndex];
+  const uvec2 entry = texelFetch(drawListTexels, gl_InstanceIndex).xy;
+  const int t = 4 * gl_VertexIndex;
+  const CrowdVertexGpu v = CrowdVertexGpu(texelFetch(vertexTexels, t), texelFetch(vertexTexels, t + 1),
+                                          texelFetch(vertexTexels, t + 2), texelFetch(vertexTexelsUint, t + 3));
   const uint base = entry.y * frame.counts.z;
   const uint j[4] = uint[4](v.joints.x & 0xFFFFu, v.joints.x >> 16, v.joints.y & 0xFFFFu,
                             v.joints.y >> 16);
@@ -35,16 +44,17 @@ void main() {
   for (int i = 0; i < 4 && kSkin; ++i) {
     const float w = v.weights[i];
     if (w == 0.0) continue;
-    const mat4 m = palettes[base + j[i]];
+    const mat4 m = texelMatrix(paletteTexels, 4 * int(base + j[i]));
     p += w * (m * vec4(v.position.xyz, 1.0)).xyz;
     n += w * (mat3(m) * v.normal.xyz);
   }
-  const mat4 placement = inst.placement;
+  const mat4 placement = texelMatrix(instanceTexels, int(entry.x) * VANTAGE_INSTANCE_TEXELS);  // texels 0-3
   const vec4 world = placement * vec4(p, 1.0);
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;
   // The draw list holds options.z entries per bucket (archetype * VANTAGE_MAX_LODS + lod).
-  outColor = lodColorOr(unpackUnorm4x8(v.joints.z).rgb * inst.tint.rgb,
+  outColor = lodColorOr(unpackUnorm4x8(v.joints.z).rgb *
+                            texelFetch(instanceTexels, int(entry.x) * VANTAGE_INSTANCE_TEXELS + 10).rgb,  // tint
                         (uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
   gl_Position = frame.viewProj * world;
 }

@@ -173,10 +173,11 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                    std::to_string(b.bytes >> 20) + " MB of " + b.what + " in one buffer; " +
                    ctx.info().name + " allows " + std::to_string(range >> 20) +
                    " MB per storage buffer: use fewer characters"};
-  // Culling and the map pass read the instances as texels of 16 bytes, the impostors' vertex
-  // shaders the draw lists as texels of 8 (texels_).
+  // Culling, the map pass and the mesh draws read the instances as texels of 16 bytes, the
+  // mesh draws the palettes as texels of 16 too, the vertex shaders the draw lists as texels of 8
+  // (texels_).
   for (const auto& [what, texels] : {std::pair{"instance data", n * VANTAGE_INSTANCE_TEXELS},
-                                     std::pair{"draw lists", buckets * n}})
+                                     std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", buckets * n}})
     if (texels > ctx.limits().maxTexelBufferElements)
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
                    " texels of " + what + " in one texel buffer; " + ctx.info().name + " allows " +
@@ -211,8 +212,10 @@ CrowdRenderer::~CrowdRenderer() {
   for (VkBufferView v : {texels_.archetypes, texels_.archetypesUint, texels_.keyViews, texels_.keyViewsUint,
                          texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples,
                          texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
-                         texels_.quadsUint, texels_.tiles})
+                         texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
+                         texels_.palettes})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
+  for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
   for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
                        impostorPoints_})
@@ -293,7 +296,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   poses_ = gpu::uploadBuffer<gpu::JointTransformGpu>(ctx_, d.poses, kStorage);
   parents_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.parents, kStorage);
   entries_ = gpu::uploadBuffer<gpu::PaletteEntryGpu>(ctx_, d.entries, kStorage);
-  vertices_ = gpu::uploadBuffer<gpu::CrowdVertexGpu>(ctx_, d.vertices, kStorage);
+  vertices_ = gpu::uploadBuffer<gpu::CrowdVertexGpu>(ctx_, d.vertices, kStorage | kTexels);
   indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, d.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage | kTexels);
 
@@ -304,7 +307,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu),
                           kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   palettes_ = Buffer(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
-                     kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+                     kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   const VkDeviceSize recordBytes = VkDeviceSize{bucketCount_} * sizeof(gpu::DrawCommandGpu);
   buckets_ = Buffer(ctx_, recordBytes,
                     kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -330,8 +333,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                      MemoryDomain::kDevice);
-  // Culling, the map and blend passes and the impostors' vertex shaders read these as texels (four
-  // floats or uints each, the draw list's entries two uints; gpu::createTexelView says why).
+  // Culling, the map and blend passes and the vertex shaders read these as texels (four floats or
+  // uints each, the draw list's entries two uints; gpu::createTexelView says why).
   const VkDevice dev = ctx_.device();
   constexpr VkFormat kFloats = VK_FORMAT_R32G32B32A32_SFLOAT, kUints = VK_FORMAT_R32G32B32A32_UINT;
   texels_.archetypes = gpu::createTexelView(dev, archetypes_, kFloats);
@@ -344,8 +347,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.waveSamples = gpu::createTexelView(dev, waveSamples_, kFloats);
   texels_.waveSamplesUint = gpu::createTexelView(dev, waveSamples_, kUints);
   texels_.impostorRows = gpu::createTexelView(dev, impostorRows_, kFloats);
+  texels_.vertices = gpu::createTexelView(dev, vertices_, kFloats);
+  texels_.verticesUint = gpu::createTexelView(dev, vertices_, kUints);
+  texels_.palettes = gpu::createTexelView(dev, palettes_, kFloats);
+  texels_.drawList = gpu::createTexelView(dev, drawList_, VK_FORMAT_R32G32_UINT);
   if (atlas_) {
-    texels_.drawList = gpu::createTexelView(dev, drawList_, VK_FORMAT_R32G32_UINT);
     texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
     texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
     texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
@@ -399,8 +405,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
     if (shadows()) bindings.push_back({10, kSampler, kFs});
     return gpu::createSetLayout(dev, bindings);
   };
-  draw_.setLayout = withShadowMap(
-      {{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}, {4, kSsbo, kVs}});
+  draw_.setLayout = withShadowMap({{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs},
+                                   {3, kTexelBuffer, kVs}, {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}});
   draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, 0, 0);
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::crowd_vert;
@@ -468,10 +474,10 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
   // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
   // (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 80 * framesInFlight},
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 43 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 21 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 36 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;
@@ -488,7 +494,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     *draw = allocate(draw_.setLayout);
     *drawSkinned = allocate(drawSkinned_.setLayout);
     gpu::DescriptorWriter d{*draw};
-    d.ubo(frame).ssbo(vertices_).ssbo(instances_).ssbo(drawList_).ssbo(palettes_);
+    d.ubo(frame).texelsAt(1, texels_.vertices).texelsAt(2, texels_.instances).texelsAt(3, texels_.drawList)
+        .texelsAt(4, texels_.palettes).texelsAt(5, texels_.verticesUint);
     gpu::DescriptorWriter k{*drawSkinned};
     k.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_);
     if (shadowMap) {
@@ -783,12 +790,17 @@ std::uint32_t CrowdRenderer::recordNaive(VkCommandBuffer cb, std::uint32_t slot,
     const std::uint32_t capacity = std::max(instanceCount_, 1u);
     for (std::size_t i = 0; i < frames_.size(); ++i) {
       naivePalettes_.emplace_back(ctx_, VkDeviceSize{capacity} * paletteStride_ * sizeof(glm::mat4),
-                                  kStorage, MemoryDomain::kUpload);
-      naiveDrawLists_.emplace_back(ctx_, VkDeviceSize{capacity} * sizeof(glm::uvec2), kStorage,
+                                  kTexels, MemoryDomain::kUpload);
+      naiveDrawLists_.emplace_back(ctx_, VkDeviceSize{capacity} * sizeof(glm::uvec2), kTexels,
                                    MemoryDomain::kUpload);
+      const VkBufferView palettes =
+          gpu::createTexelView(ctx_.device(), naivePalettes_.back(), VK_FORMAT_R32G32B32A32_SFLOAT);
+      const VkBufferView drawList = gpu::createTexelView(ctx_.device(), naiveDrawLists_.back(), VK_FORMAT_R32G32_UINT);
+      naiveTexels_.insert(naiveTexels_.end(), {palettes, drawList});
       const VkDescriptorSet set = gpu::allocateSet(ctx_.device(), pool_, draw_.setLayout);
       gpu::DescriptorWriter w{set};
-      w.ubo(frames_[i]).ssbo(vertices_).ssbo(instances_).ssbo(naiveDrawLists_[i]).ssbo(naivePalettes_[i]);
+      w.ubo(frames_[i]).texelsAt(1, texels_.vertices).texelsAt(2, texels_.instances).texelsAt(3, drawList)
+          .texelsAt(4, palettes).texelsAt(5, texels_.verticesUint);
       if (shadows())  // the same fragment shader as the GPU path
         w.sampledAt(10, options_.shadowSampler, options_.shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
       w.write(ctx_.device());

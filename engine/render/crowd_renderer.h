@@ -204,12 +204,14 @@ class CrowdRenderer {
     VkBufferView archetypes, archetypesUint, keyViews, keyViewsUint, stationsUint;
     VkBufferView instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
     VkBufferView drawList, quads, quadsUint, tiles;
+    VkBufferView vertices, verticesUint, palettes;  // the mesh draws' (crowd.vert)
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light
   std::vector<gpu::Buffer> countsReadback_;  // per frame in flight: counters + bucket records
   std::vector<gpu::Buffer> naivePalettes_, naiveDrawLists_;  // per frame in flight, host-written
   std::vector<VkDescriptorSet> naiveSets_;
+  std::vector<VkBufferView> naiveTexels_;  // the naive sets' palettes and draw lists as texels
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 5 per frame slot
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
