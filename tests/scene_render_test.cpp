@@ -2,8 +2,8 @@
 // projects the character onto the scenery and nowhere else; one-sided scenery is culled from
 // behind; a UNORM target (the shaders encode sRGB) shows the frame an _SRGB target does; scenery
 // out of view is skipped and the frame is the same; the shadow map's halves, redrawn in turn, add
-// up to the whole map; frames in flight through the shadow pass, crowd, scenery and sky have no
-// hazards (synchronization validation).
+// up to the whole map; the sky paints every pixel, so the target needs no clear; frames in flight
+// through the shadow pass, crowd, scenery and sky have no hazards (synchronization validation).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -272,6 +272,34 @@ TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
   EXPECT_TRUE(firstHalf[0] != whole || firstHalf[1] != whole);
 }
 
+// The sky's bands cover the frame: a colour target begun without a clear (what the tools do
+// when paintsEveryPixel says so) shows the frame a cleared one does, whatever it held before.
+TEST_F(SceneRender, TheSkyPaintsEveryPixelSoTheTargetNeedsNoClear) {
+  StandView v;
+  render::SceneRenderer renderer(*ctx_, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, v.options);
+  render::OffscreenTarget target(*ctx_, kSize);
+  auto frame = [&](const render::SceneFrameSettings& settings, std::optional<glm::vec4> clear) {
+    renderer.update(0, v.camera, kSize, settings);
+    ctx_->submitAndWait([&](VkCommandBuffer cb) {
+      renderer.recordBeforeRendering(cb, 0);
+      target.begin(cb, clear);
+      renderer.recordDraw(cb, 0);
+      target.endAndCopy(cb);
+    });
+    return target.pixels();
+  };
+  const auto cleared = frame({}, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f));
+  EXPECT_TRUE(renderer.paintsEveryPixel(0));
+  // The target then holds magenta wherever the frame without a sky left its clear showing: a
+  // pixel the sky missed would show magenta, not the first frame's green.
+  render::SceneFrameSettings noSky;
+  noSky.layers.sky = false;
+  ASSERT_NE(frame(noSky, glm::vec4(1.0f, 0.0f, 1.0f, 1.0f)), cleared);
+  EXPECT_FALSE(renderer.paintsEveryPixel(0));
+  EXPECT_EQ(frame({}, std::nullopt), cleared);
+}
+
 class SceneRenderSync : public test::GpuTest,
                         public ::testing::WithParamInterface<render::CrowdSkinning> {
  protected:
@@ -306,7 +334,9 @@ TEST_P(SceneRenderSync, FramesInFlightHaveNoHazards) {
     cam.lookAt = {0.0f, 2.0f, -30.0f};
     renderer.update(slot.index, cam, extent);
     renderer.recordBeforeRendering(slot.cmd, slot.index);
-    targets[slot.index]->begin(slot.cmd, glm::vec4(0.2f));
+    // As the tools begin it: without a colour clear, the sky painting every pixel.
+    targets[slot.index]->begin(slot.cmd, renderer.paintsEveryPixel(slot.index) ? std::nullopt
+                                                                              : std::optional(glm::vec4(0.2f)));
     renderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
     frames.submit(slot);

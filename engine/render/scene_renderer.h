@@ -74,6 +74,9 @@ class SceneRenderer {
   void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
               const SceneFrameSettings& settings = {});
   void recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot);
+  // Whether the slot's recordDraw paints every pixel (the sky's bands cover the frame): then the
+  // colour target needs no clear before it (render::beginRendering without a clear colour).
+  bool paintsEveryPixel(std::uint32_t slot) const { return layers_[slot].sky; }
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
 
  private:

@@ -30,7 +30,8 @@ FragmentConstants::FragmentConstants(VkFormat colorFormat, bool withTextures, bo
       shadowed(withShadows ? VK_TRUE : VK_FALSE) {}
 
 void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkFormat colorFormat,
-                    VkImage depth, VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor) {
+                    VkImage depth, VkImageView depthView, VkExtent2D extent,
+                    const std::optional<glm::vec4>& clearColor) {
   // Previous users of the colour image (an earlier frame's copy or present) finish before the
   // clear writes it; the layout change from UNDEFINED discards old contents.
   gpu::imageBarrier(cb, color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -51,10 +52,12 @@ void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, Vk
   VkRenderingAttachmentInfo colorAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   colorAttachment.imageView = colorView;
   colorAttachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  colorAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  colorAttachment.loadOp = clearColor ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   colorAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  const glm::vec4 clear = targetColor(colorFormat, clearColor);
-  colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
+  if (clearColor) {
+    const glm::vec4 clear = targetColor(colorFormat, *clearColor);
+    colorAttachment.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
+  }
   VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depthAttachment.imageView = depthView;
   depthAttachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -85,7 +88,7 @@ OffscreenTarget::OffscreenTarget(gpu::Context& ctx, VkExtent2D extent, VkFormat 
       readback_(ctx, VkDeviceSize{extent.width} * extent.height * 4,
                 VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::kReadback) {}
 
-void OffscreenTarget::begin(VkCommandBuffer cb, const glm::vec4& clearColor) {
+void OffscreenTarget::begin(VkCommandBuffer cb, const std::optional<glm::vec4>& clearColor) {
   beginRendering(cb, color_.handle(), color_.view(), color_.format(), depth_.handle(), depth_.view(),
                  extent(), clearColor);
 }

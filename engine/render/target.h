@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -45,10 +46,13 @@ struct FragmentConstants {
 };
 
 // Transitions `color` (from UNDEFINED: its old contents are discarded) and `depth` to attachment
-// layouts, begins dynamic rendering with clears (`clearColor` linear, stored as the format
-// says), and sets a full-extent viewport and scissor.
+// layouts, begins dynamic rendering clearing the depth and, given `clearColor` (linear, stored as
+// the format says), the colour, and sets a full-extent viewport and scissor. Without a clear
+// colour the colour stays undefined: for draws that paint every pixel (SceneRenderer's sky),
+// sparing lavapipe a clear it would finish, and wait for, before the first of them.
 void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkFormat colorFormat,
-                    VkImage depth, VkImageView depthView, VkExtent2D extent, const glm::vec4& clearColor);
+                    VkImage depth, VkImageView depthView, VkExtent2D extent,
+                    const std::optional<glm::vec4>& clearColor);
 
 class OffscreenTarget {
  public:
@@ -57,7 +61,7 @@ class OffscreenTarget {
   VkExtent2D extent() const { return color_.extent(); }
   VkFormat colorFormat() const { return color_.format(); }
 
-  void begin(VkCommandBuffer cb, const glm::vec4& clearColor);
+  void begin(VkCommandBuffer cb, const std::optional<glm::vec4>& clearColor);  // as beginRendering
   // Ends rendering and copies the colour image into the readback buffer.
   void endAndCopy(VkCommandBuffer cb);
   // Ends rendering without a copy (benchmarks: the frame is drawn, not read back).

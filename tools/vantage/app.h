@@ -32,9 +32,11 @@ int validationResult(const gpu::Context& gpu);
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation);
 
 // What a window frame draws. `record` gets the frame slot, the swapchain extent, the time since
-// start and `begin`, which begins rendering into the acquired image: passes outside rendering
-// (compute) go before calling it, draws after.
-using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const std::function<void()>& begin)>;
+// start and `begin`, which begins rendering into the acquired image (cleared to kBackground
+// unless the draws paint every pixel): passes outside rendering (compute) go before calling it,
+// draws after.
+using BeginRendering = std::function<void(bool paintsEveryPixel)>;
+using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const BeginRendering& begin)>;
 // Recorded after rendering ends, onto the image (COLOR_ATTACHMENT_OPTIMAL): a UI on top.
 // `generation` changes when the swapchain is recreated.
 using RecordOverlay = std::function<void(VkCommandBuffer, VkImageView, VkExtent2D, std::uint32_t generation)>;

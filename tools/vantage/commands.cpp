@@ -278,7 +278,7 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
   const glm::vec3 center = 0.5f * (posed.boundsMin + posed.boundsMax);
   const float duration = clip == kNoIndex ? 0.0f : character.clips[clip].duration;
   return windowLoop(gpu, window, **swapchain, frames, maxFrames, resizeAt,
-                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const std::function<void()>& begin) {
+                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float t, const BeginRendering& begin) {
     poseAt(character, clip, duration > 0.0f ? std::fmod(t, duration) : 0.0f, posed, false);
     const float aspect = float(extent.width) / float(extent.height);
     Camera camera = render::frameBox(posed.boundsMin, posed.boundsMax, aspect,
@@ -287,7 +287,7 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
     renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
                     render::makeFrameUniforms(camera, aspect, Lighting{}));
     renderer.recordSkin(slot.cmd, slot.index);
-    begin();
+    begin(false);
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
   }, screenshot);
 }

@@ -220,13 +220,13 @@ int runViewer(gpu::Context& gpu, GLFWwindow* window, const Crowd& crowd, const C
   FrameClock clock;
   clock.fixedStep = options.maxFrames != 0;
   return windowLoop(gpu, window, sc, frames, options.maxFrames, options.resizeAt,
-                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float, const std::function<void()>& begin) {
+                    [&](gpu::FrameSlot& slot, VkExtent2D extent, float, const BeginRendering& begin) {
     const float dt = clock.tick();
     layer.newFrame();
     const ViewFrame f = ui(extent, dt, renderer.crowd().frameCounts(slot.index), clock.averageMs());
     renderer.update(slot.index, f.camera, extent, f.settings);
     renderer.recordBeforeRendering(slot.cmd, slot.index);
-    begin();
+    begin(renderer.paintsEveryPixel(slot.index));
     renderer.recordDraw(slot.cmd, slot.index);
   }, options.screenshot, [&](VkCommandBuffer cb, VkImageView view, VkExtent2D extent, std::uint32_t generation) {
     layer.record(cb, view, extent, generation);
