@@ -272,8 +272,8 @@ TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
   EXPECT_TRUE(firstHalf[0] != whole || firstHalf[1] != whole);
 }
 
-// The sky's bands cover the frame: a colour target begun without a clear (what the tools do
-// when paintsEveryPixel says so) shows the frame a cleared one does, whatever it held before.
+// The sky's bands cover the frame: a colour target begun without a clear (what targetClear asks
+// for with the sky drawn) shows the frame a cleared one does, whatever it held before.
 TEST_F(SceneRender, TheSkyPaintsEveryPixelSoTheTargetNeedsNoClear) {
   StandView v;
   render::SceneRenderer renderer(*ctx_, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
@@ -290,13 +290,13 @@ TEST_F(SceneRender, TheSkyPaintsEveryPixelSoTheTargetNeedsNoClear) {
     return target.pixels();
   };
   const auto cleared = frame({}, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f));
-  EXPECT_TRUE(renderer.paintsEveryPixel(0));
+  EXPECT_FALSE(renderer.targetClear(0, glm::vec4(1.0f)));
   // The target then holds magenta wherever the frame without a sky left its clear showing: a
   // pixel the sky missed would show magenta, not the first frame's green.
   render::SceneFrameSettings noSky;
   noSky.layers.sky = false;
   ASSERT_NE(frame(noSky, glm::vec4(1.0f, 0.0f, 1.0f, 1.0f)), cleared);
-  EXPECT_FALSE(renderer.paintsEveryPixel(0));
+  EXPECT_EQ(renderer.targetClear(0, glm::vec4(1.0f)), glm::vec4(1.0f));
   EXPECT_EQ(frame({}, std::nullopt), cleared);
 }
 
@@ -335,8 +335,7 @@ TEST_P(SceneRenderSync, FramesInFlightHaveNoHazards) {
     renderer.update(slot.index, cam, extent);
     renderer.recordBeforeRendering(slot.cmd, slot.index);
     // As the tools begin it: without a colour clear, the sky painting every pixel.
-    targets[slot.index]->begin(slot.cmd, renderer.paintsEveryPixel(slot.index) ? std::nullopt
-                                                                              : std::optional(glm::vec4(0.2f)));
+    targets[slot.index]->begin(slot.cmd, renderer.targetClear(slot.index, glm::vec4(0.2f)));
     renderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
     frames.submit(slot);

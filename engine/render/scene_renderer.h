@@ -74,9 +74,13 @@ class SceneRenderer {
   void update(std::uint32_t slot, const GlobalCamera& camera, VkExtent2D viewport,
               const SceneFrameSettings& settings = {});
   void recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot);
-  // Whether the slot's recordDraw paints every pixel (the sky's bands cover the frame): then the
-  // colour target needs no clear before it (render::beginRendering without a clear colour).
-  bool paintsEveryPixel(std::uint32_t slot) const { return layers_[slot].sky; }
+  // The colour to clear the slot's target to before recordDraw (`background`), or none when
+  // recordDraw paints every pixel itself (the sky's bands cover the frame): render::beginRendering
+  // then leaves the colour undefined, sparing lavapipe a clear it would finish, and wait for,
+  // before the first band.
+  std::optional<glm::vec4> targetClear(std::uint32_t slot, const glm::vec4& background) const {
+    return layers_[slot].sky ? std::nullopt : std::optional(background);
+  }
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot);
 
  private:

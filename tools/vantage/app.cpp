@@ -69,9 +69,9 @@ int windowLoop(gpu::Context& gpu, GLFWwindow* window, gpu::Swapchain& sc, gpu::F
                                      VK_IMAGE_ASPECT_DEPTH_BIT);
     }
     const gpu::Image& d = depth[slot.index];
-    record(slot, sc.extent(), static_cast<float>(clock.elapsedMs() * 1e-3), [&](bool paintsEveryPixel) {
+    record(slot, sc.extent(), static_cast<float>(clock.elapsedMs() * 1e-3), [&](const std::optional<glm::vec4>& clearColor) {
       render::beginRendering(slot.cmd, sc.image(imageIndex), sc.view(imageIndex), sc.format(), d.handle(),
-                             d.view(), sc.extent(), paintsEveryPixel ? std::nullopt : std::optional(kBackground));
+                             d.view(), sc.extent(), clearColor);
     });
     vkCmdEndRendering(slot.cmd);
     if (overlay) overlay(slot.cmd, sc.view(imageIndex), sc.extent(), sc.recreateCount());

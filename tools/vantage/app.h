@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -32,10 +33,10 @@ int validationResult(const gpu::Context& gpu);
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation);
 
 // What a window frame draws. `record` gets the frame slot, the swapchain extent, the time since
-// start and `begin`, which begins rendering into the acquired image (cleared to kBackground
-// unless the draws paint every pixel): passes outside rendering (compute) go before calling it,
-// draws after.
-using BeginRendering = std::function<void(bool paintsEveryPixel)>;
+// start and `begin`, which begins rendering into the acquired image, its colour cleared to the
+// colour given (none: the draws paint every pixel): passes outside rendering (compute) go before
+// calling it, draws after.
+using BeginRendering = std::function<void(const std::optional<glm::vec4>& clearColor)>;
 using RecordFrame = std::function<void(gpu::FrameSlot&, VkExtent2D, float, const BeginRendering& begin)>;
 // Recorded after rendering ends, onto the image (COLOR_ATTACHMENT_OPTIMAL): a UI on top.
 // `generation` changes when the swapchain is recreated.

@@ -201,7 +201,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     sceneRenderer.update(slot.index, cam, extent, frameSettings);
     t += step;
     sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
-    targets[slot.index]->begin(slot.cmd, sceneRenderer.paintsEveryPixel(slot.index) ? std::nullopt : std::optional(sky));
+    targets[slot.index]->begin(slot.cmd, sceneRenderer.targetClear(slot.index, sky));
     sceneRenderer.recordDraw(slot.cmd, slot.index);
     // Frames are drawn, not read back; the copy is made only for --png.
     if (copyPixels) targets[slot.index]->endAndCopy(slot.cmd);

@@ -287,7 +287,7 @@ int viewCharacter(gpu::Context& gpu, GLFWwindow* window, const Character& charac
     renderer.update(slot.index, posed.palette, posed.pose.morphWeights,
                     render::makeFrameUniforms(camera, aspect, Lighting{}));
     renderer.recordSkin(slot.cmd, slot.index);
-    begin(false);
+    begin(kBackground);
     renderer.recordDraw(slot.cmd, slot.index, glm::mat4(1.0f));
   }, screenshot);
 }

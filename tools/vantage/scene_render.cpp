@@ -158,7 +158,7 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
     const GlobalCamera cam = scene.camera(std::min(t, scene.cameraPath.endTime()));
     sceneRenderer.update(slot.index, cam, extent);
     sceneRenderer.recordBeforeRendering(slot.cmd, slot.index);
-    targets[slot.index]->begin(slot.cmd, sceneRenderer.paintsEveryPixel(slot.index) ? std::nullopt : std::optional(sky));
+    targets[slot.index]->begin(slot.cmd, sceneRenderer.targetClear(slot.index, sky));
     sceneRenderer.recordDraw(slot.cmd, slot.index);
     targets[slot.index]->endAndCopy(slot.cmd);
     ring.submit(slot);

@@ -226,7 +226,7 @@ int runViewer(gpu::Context& gpu, GLFWwindow* window, const Crowd& crowd, const C
     const ViewFrame f = ui(extent, dt, renderer.crowd().frameCounts(slot.index), clock.averageMs());
     renderer.update(slot.index, f.camera, extent, f.settings);
     renderer.recordBeforeRendering(slot.cmd, slot.index);
-    begin(renderer.paintsEveryPixel(slot.index));
+    begin(renderer.targetClear(slot.index, kBackground));
     renderer.recordDraw(slot.cmd, slot.index);
   }, options.screenshot, [&](VkCommandBuffer cb, VkImageView view, VkExtent2D extent, std::uint32_t generation) {
     layer.record(cb, view, extent, generation);
