@@ -4,9 +4,11 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) readonly buffer DrawList { uvec2 drawList[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Slots { CrowdSlotGpu slots[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Skinned { CrowdSkinnedGpu skinned[]; };
+// As texels (gpu::createTexelView says why): a draw-list entry as one uvec2, a CrowdSlotGpu as
+// one uvec4, a CrowdSkinnedGpu as 2 (position, normal).
+layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;
+layout(set = 0, binding = 2) uniform usamplerBuffer slotTexels;
+layout(set = 0, binding = 3) uniform samplerBuffer skinnedTexels;
 
 layout(location = 0) out vec3 outWorldPos;
 layout(location = 1) out vec3 outNormal;
@@ -16,8 +18,9 @@ layout(location = 2) out vec3 outColor;
 
 void main() {
   // gl_VertexIndex is local to the level (vertexOffset 0): the character's skinned copy.
-  const CrowdSlotGpu s = slots[drawList[gl_InstanceIndex].y];
-  const CrowdSkinnedGpu v = skinned[s.info.z + uint(gl_VertexIndex)];
+  const CrowdSlotGpu s = CrowdSlotGpu(texelFetch(slotTexels, int(texelFetch(drawListTexels, gl_InstanceIndex).y)));
+  const int t = 2 * int(s.info.z + uint(gl_VertexIndex));
+  const CrowdSkinnedGpu v = CrowdSkinnedGpu(texelFetch(skinnedTexels, t), texelFetch(skinnedTexels, t + 1));
   outWorldPos = v.position.xyz;
   outNormal = v.normal.xyz;
   outColor = lodColorOr(unpackUnorm4x8(floatBitsToUint(v.position.w)).rgb, s.info.y % VANTAGE_MAX_LODS);  // y: the bucket

@@ -465,6 +465,33 @@ TEST_F(GpuCrowd, ComputeSkinningMatchesCpuReference) {
   EXPECT_GT(coveredPixels(px), 200u);
 }
 
+// The two skinning modes draw the same frame: compute skinning's vertices, pulled by the draw,
+// land where vertex-shader skinning puts them (up to the order of the floating-point sums).
+TEST_F(GpuCrowd, BothSkinningModesDrawTheSameFrame) {
+  const Crowd crowd = randomCrowd(600, 23);
+  GlobalCamera cam;
+  cam.position = {0.0f, 15.0f, 70.0f};
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  std::vector<std::uint8_t> frames[2];
+  for (int mode = 0; mode < 2; ++mode) {
+    render::CrowdRenderOptions options;
+    options.skinning = mode ? render::CrowdSkinning::kCompute : render::CrowdSkinning::kVertexShader;
+    options.impostors = false;  // every visible character is a mesh
+    render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
+    frame(renderer, cam, {}, &frames[mode]);
+  }
+  ASSERT_EQ(frames[0].size(), frames[1].size());
+  ASSERT_GT(coveredPixels(frames[0]), 500u);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < frames[0].size(); i += 4)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(frames[0][i + c]) - int(frames[1][i + c])) > 2) {
+        ++differ;
+        break;
+      }
+  EXPECT_LT(differ, coveredPixels(frames[0]) / 100) << differ;  // edge pixels where a sum rounds differently
+}
+
 class GpuCrowdSync : public GpuCrowd {
  protected:
   bool syncValidation() const override { return true; }

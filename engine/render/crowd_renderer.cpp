@@ -25,6 +25,13 @@ constexpr VkBufferUsageFlags kTexels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 // The level drawn as impostors (with an atlas): CrowdFrameGpu.options.x.
 constexpr std::uint32_t kImpostorLevel = 2;
 
+// Compute skinning's output: room for this many skinned vertices (0 with vertex-shader skinning).
+std::uint32_t skinnedVertexCapacity(std::uint32_t instances, const CrowdRenderOptions& options) {
+  if (options.skinning != CrowdSkinning::kCompute) return 0;
+  return options.maxSkinnedVertices ? options.maxSkinnedVertices
+                                    : std::clamp<std::uint32_t>(instances * 48u, 65536u, 3000000u);
+}
+
 std::uint32_t packColor(const glm::vec4& c) {
   auto u8 = [](float v) { return std::uint32_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
   return u8(c.r) | u8(c.g) << 8 | u8(c.b) << 16 | u8(c.a) << 24;
@@ -174,10 +181,11 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
                    ctx.info().name + " allows " + std::to_string(range >> 20) +
                    " MB per storage buffer: use fewer characters"};
   // Culling, the map pass and the mesh draws read the instances as texels of 16 bytes, the
-  // mesh draws the palettes as texels of 16 too, the vertex shaders the draw lists as texels of 8
-  // (texels_).
+  // mesh draws the palettes and compute skinning's output as texels of 16 too, the vertex shaders
+  // the draw lists as texels of 8 (texels_).
   for (const auto& [what, texels] : {std::pair{"instance data", n * VANTAGE_INSTANCE_TEXELS},
-                                     std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", buckets * n}})
+                                     std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", buckets * n},
+                                     std::pair{"skinned vertices", 2 * std::uint64_t(skinnedVertexCapacity(std::uint32_t(n), options))}})
     if (texels > ctx.limits().maxTexelBufferElements)
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
                    " texels of " + what + " in one texel buffer; " + ctx.info().name + " allows " +
@@ -213,7 +221,7 @@ CrowdRenderer::~CrowdRenderer() {
                          texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples,
                          texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
                          texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
-                         texels_.palettes})
+                         texels_.palettes, texels_.slotsUint, texels_.skinned})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -275,9 +283,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
   }
-  skinnedCapacity_ = !compute ? 0
-                     : options_.maxSkinnedVertices ? options_.maxSkinnedVertices
-                                                   : std::clamp<std::uint32_t>(instanceCount_ * 48u, 65536u, 3000000u);
+  skinnedCapacity_ = skinnedVertexCapacity(instanceCount_, options_);
   std::vector<gpu::InstanceGpu> instances;
   instances.reserve(crowd.instances.size());
   for (const Instance& in : crowd.instances) {
@@ -324,11 +330,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage | kTexels,
                      MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
-                  kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+                  kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   blendList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
   visibleList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
   skinned_ = Buffer(ctx_, std::max<VkDeviceSize>(skinnedCapacity_, 1) * sizeof(gpu::CrowdSkinnedGpu),
-                    kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
+                    kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -350,6 +356,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.vertices = gpu::createTexelView(dev, vertices_, kFloats);
   texels_.verticesUint = gpu::createTexelView(dev, vertices_, kUints);
   texels_.palettes = gpu::createTexelView(dev, palettes_, kFloats);
+  texels_.slotsUint = gpu::createTexelView(dev, slots_, kUints);
+  texels_.skinned = gpu::createTexelView(dev, skinned_, kFloats);
   texels_.drawList = gpu::createTexelView(dev, drawList_, VK_FORMAT_R32G32_UINT);
   if (atlas_) {
     texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
@@ -428,8 +436,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   }
 
   drawSkinned_.device = dev;
-  drawSkinned_.setLayout =
-      withShadowMap({{0, kUbo, kVs | kFs}, {1, kSsbo, kVs}, {2, kSsbo, kVs}, {3, kSsbo, kVs}});
+  drawSkinned_.setLayout = withShadowMap(
+      {{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kTexelBuffer, kVs}});
   drawSkinned_.layout = gpu::createPipelineLayout(dev, drawSkinned_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_skinned_vert;
   desc.vertexSpecialization = nullptr;
@@ -474,10 +482,10 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
   // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
   // (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 43 * framesInFlight},
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 37 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 36 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 42 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;
@@ -497,7 +505,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     d.ubo(frame).texelsAt(1, texels_.vertices).texelsAt(2, texels_.instances).texelsAt(3, texels_.drawList)
         .texelsAt(4, texels_.palettes).texelsAt(5, texels_.verticesUint);
     gpu::DescriptorWriter k{*drawSkinned};
-    k.ubo(frame).ssbo(drawList_).ssbo(slots_).ssbo(skinned_);
+    k.ubo(frame).texelsAt(1, texels_.drawList).texelsAt(2, texels_.slotsUint).texelsAt(3, texels_.skinned);
     if (shadowMap) {
       d.sampledAt(10, options_.shadowSampler, shadowMap, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
       k.sampledAt(10, options_.shadowSampler, shadowMap, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
