@@ -96,8 +96,9 @@ assert d["input"].endswith("two_lookats_2.json") and d["shadows"] is False  # th
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
               "point_sprites", "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
-              "blend_fraction_of_copy_bandwidth", "frame_times_ms"]:
+              "blend_fraction_of_copy_bandwidth", "frame_times_ms", "cpu_ms_per_frame"]:
         assert k in r, k
+    assert r["cpu_ms_per_frame"] > 0, r["cpu_ms_per_frame"]
     assert set(r["gpu_ms"]) == {"cull", "finalize", "blend", "draw"}
 assert [r["characters"] for r in d["results"]] == [40, 80]
 PY

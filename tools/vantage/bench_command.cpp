@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -62,6 +63,9 @@ struct BenchResult {
   std::uint32_t characters = 0;
   std::vector<double> frameMs;
   double medianMs = 0, p95Ms = 0;
+  // The process's CPU time per measured frame, every thread (lavapipe's included): steadier than
+  // wall time on a shared machine, and up to the core count times the frame's wall time.
+  double cpuMsPerFrame = 0;
   render::CrowdRenderer::PassTimes passes;
   std::uint32_t visible = 0;
   std::uint64_t triangles = 0;
@@ -125,6 +129,12 @@ Result<BenchOptions> parseOptions(const Args& args) {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 // Frames through the ring; `record` fills one frame's command buffer. Returns `frames` per-frame
@@ -221,7 +231,13 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     t = 0.0f;
     step = std::max(kFrameStep, scene.pathSeconds / float(o.frames + ring.size() + 1));
   }
-  r.frameMs = runFrames(ring, o, crowdFrame, o.frames, false);
+  const double cpuBefore = processCpuMs();
+  std::uint32_t recorded = 0;  // every frame the run records, the ring's first ones included
+  r.frameMs = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t i) {
+    ++recorded;
+    crowdFrame(slot, i);
+  }, o.frames, false);
+  r.cpuMsPerFrame = (processCpuMs() - cpuBefore) / std::max(recorded, 1u);
   step = kFrameStep;
   r.medianMs = percentile(r.frameMs, 0.5);
   r.p95Ms = percentile(r.frameMs, 0.95);
@@ -419,9 +435,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
         benchOne(gpu, scene, crowd, *options, nullptr, processStart,
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
-    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, visible %u, %llu triangles, %llu point "
-                 "sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, %.1f MB, naive %.1f ms",
-                 r.characters, r.medianMs, r.p95Ms, r.visible, (unsigned long long)r.triangles,
+    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, CPU %.2f ms a frame, visible %u, %llu "
+                 "triangles, %llu point sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, "
+                 "%.1f MB, naive %.1f ms",
+                 r.characters, r.medianMs, r.p95Ms, r.cpuMsPerFrame, r.visible, (unsigned long long)r.triangles,
                  (unsigned long long)r.pointSprites,
                  r.passes.cull, r.passes.finalize, r.passes.blend, r.passes.draw, r.memoryMb, r.naiveMs);
   }
@@ -440,6 +457,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["characters"] = r.characters;
     j["median_frame_ms"] = r.medianMs;
     j["p95_frame_ms"] = r.p95Ms;
+    j["cpu_ms_per_frame"] = r.cpuMsPerFrame;
     j["gpu_ms"] = {{"cull", r.passes.cull}, {"finalize", r.passes.finalize},
                    {"blend", r.passes.blend}, {"draw", r.passes.draw}};
     j["skinning"] = "vertex_shader";
