@@ -22,11 +22,7 @@ layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec3 outColor;
 
 #include "vantage/lod_colors.glsl"
-
-mat4 texelMatrix(samplerBuffer texels, int first) {
-  return mat4(texelFetch(texels, first), texelFetch(texels, first + 1), texelFetch(texels, first + 2),
-              texelFetch(texels, first + 3));
-}
+#include "vantage/texels.glsl"
 
 void main() {
   const uvec2 entry = texelFetch(drawListTexels, gl_InstanceIndex).xy;
@@ -48,13 +44,14 @@ void main() {
     p += w * (m * vec4(v.position.xyz, 1.0)).xyz;
     n += w * (mat3(m) * v.normal.xyz);
   }
-  const mat4 placement = texelMatrix(instanceTexels, int(entry.x) * VANTAGE_INSTANCE_TEXELS);  // texels 0-3
+  const int instance = int(entry.x) * VANTAGE_INSTANCE_TEXELS;
+  const mat4 placement = texelMatrix(instanceTexels, instance);  // texels 0-3
   const vec4 world = placement * vec4(p, 1.0);
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;
   // The draw list holds options.z entries per bucket (archetype * VANTAGE_MAX_LODS + lod).
   outColor = lodColorOr(unpackUnorm4x8(v.joints.z).rgb *
-                            texelFetch(instanceTexels, int(entry.x) * VANTAGE_INSTANCE_TEXELS + 10).rgb,  // tint
+                            texelFetch(instanceTexels, instance + 10).rgb,  // tint
                         (uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
   gl_Position = frame.viewProj * world;
 }

@@ -37,9 +37,9 @@ layout(set = 0, binding = 15) uniform samplerBuffer rowTexels;
 layout(set = 0, binding = 19) uniform usamplerBuffer instanceTexelsUint;
 layout(set = 0, binding = 20) uniform usamplerBuffer waveTexelsUint;
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
+#include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
-  return mat4(instanceTexel(index, first), instanceTexel(index, first + 1), instanceTexel(index, first + 2),
-              instanceTexel(index, first + 3));
+  return texelMatrix(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + first);
 }
 
 #include "vantage/crowd_map.glsl"

@@ -92,7 +92,8 @@ struct CrowdParts {
 class CrowdRenderer {
  public:
   // Whether this device can hold `crowd`: every storage buffer within maxStorageBufferRange, the
-  // instances and draw lists within maxTexelBufferElements (as texels), skeletons within
+  // instances, palettes, draw lists and skinned vertices within maxTexelBufferElements (as
+  // texels), skeletons within
   // VANTAGE_MAX_NODES, the impostor atlas within maxImageDimension2D. The constructor's
   // precondition; the error says what to reduce.
   static Status checkLimits(const gpu::Context& ctx, const Crowd& crowd,
@@ -198,8 +199,9 @@ class CrowdRenderer {
   VkSampler atlasSampler_ = VK_NULL_HANDLE;
   // Buffers read as texels of four floats or uints (culling and the map pass: archetypes_,
   // instances_, waveSamples_, impostorRows_; they and the blend pass: keyViews_, stations_; the
-  // impostors' vertex shaders: drawList_ (two uints), impostorQuads_, impostorTiles_, with an
-  // atlas only).
+  // mesh draws: vertices_, instances_, drawList_ (two uints), palettes_, or after compute
+  // skinning slots_ and skinned_; the impostors' vertex shaders: drawList_, impostorQuads_,
+  // impostorTiles_, these two with an atlas only).
   struct {
     VkBufferView archetypes, archetypesUint, keyViews, keyViewsUint, stationsUint;
     VkBufferView instances, instancesUint, waveSamples, waveSamplesUint, impostorRows;
