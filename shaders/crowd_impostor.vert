@@ -27,6 +27,10 @@ void main() {
   // Four corners per character (two indexed triangles), the bucket's characters in one instance.
   const uvec2 entry = texelFetch(drawListTexels, gl_VertexIndex / 4).xy;
   const ImpostorQuadGpu q = impostorQuad(entry.y);
+  if (impostorLeftOut(q)) {
+    gl_Position = kLeftOut;
+    return;
+  }
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
 
   const vec2 corners[4] = vec2[4](vec2(0.0, 1.0), vec2(1.0, 1.0), vec2(1.0, 0.0), vec2(0.0, 0.0));

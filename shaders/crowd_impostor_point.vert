@@ -26,6 +26,11 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list.
   const ImpostorQuadGpu q = impostorQuad(texelFetch(drawListTexels, gl_VertexIndex).y);
+  if (impostorLeftOut(q)) {
+    gl_PointSize = 1.0;
+    gl_Position = kLeftOut;
+    return;
+  }
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   const vec3 right = impostorRight(toCamera);
   vec4 rect;

@@ -47,19 +47,24 @@ mat4 instanceMatrix(uint index, int first) {
 #include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
 
-// A far character at most lodPixels.w tall whose square lies wholly in view is drawn as one point
-// sprite (crowd_impostor_point.vert): a point outside the view is dropped whole, so one crossing
-// the view's edge stays a quad. The point's square, around the tile's covered part (any tile),
-// lies within the frame's square of side width + height, itself within the margin below (the
-// frame's larger side on each side of the centre).
-bool impostorAsPoint(ImpostorQuadGpu q) {
+// A far character's frame on screen: the side of its square in pixels (twice the height its top
+// half spans, a pixel spare; +inf where the frame's centre or top lies behind the camera), which
+// the shadow pass compares with its smallest caster (ImpostorQuadGpu.size.z); and whether it is
+// drawn as one point sprite (crowd_impostor_point.vert): at most lodPixels.w tall with its square
+// wholly in view, as a point outside the view is dropped whole (one crossing the view's edge stays
+// a quad). The point's square, around the tile's covered part (any tile), lies within the frame's
+// square of side width + height, itself within the margin below (the frame's larger side on each
+// side of the centre).
+float impostorPixels(ImpostorQuadGpu q, out bool point) {
   const vec4 c = frame.viewProj * vec4(q.center.xyz, 1.0);
   const float extent = max(q.size.x, q.size.y);  // the frame square's side (world): the point's at most
   const vec4 t = frame.viewProj * vec4(q.center.xyz + vec3(0.0, 0.5 * extent, 0.0), 1.0);
   const float side = 2.0 * abs(t.y / t.w - c.y / c.w) + 4.0 / frame.viewport.y;  // NDC (y), a pixel spare
   const vec2 margin = vec2(side * frame.viewport.y / frame.viewport.x, side);     // the whole side
-  return c.w > 0.0 && t.w > 0.0 && side * 0.5 * frame.viewport.y <= frame.lodPixels.w &&
-         all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
+  const bool inFront = c.w > 0.0 && t.w > 0.0;
+  const float pixels = inFront ? side * 0.5 * frame.viewport.y : uintBitsToFloat(0x7f800000u);
+  point = inFront && pixels <= frame.lodPixels.w && all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
+  return pixels;
 }
 
 void main() {
@@ -102,8 +107,8 @@ void main() {
     q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
+    q.size.z = impostorPixels(q, point);
     quads[slot] = q;
-    point = impostorAsPoint(q);
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;
   }

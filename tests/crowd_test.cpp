@@ -301,7 +301,8 @@ TEST(ImpostorAtlas, CoveredTileRectBoundsTheTexelsWithAnyAlpha) {
 
 // Far characters: the key pose culling chose for each impostor is the CPU reference's
 // (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
-// character's placement.
+// character's placement, with the frame's size on screen (what the shadow pass compares with
+// CrowdRenderOptions::shadowPixels): the side of its square, projected, plus a spare pixel.
 TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   const Crowd crowd = randomCrowd(4000, 23);
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
@@ -311,7 +312,7 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   settings.cull = false;  // every character evaluated; at 160x120 nearly all are impostors
   std::mt19937 rng(9);
   std::uint32_t impostors = 0, poseMismatches = 0;
-  float worstCenter = 0.0f, worstHeading = 0.0f, worstSize = 0.0f;
+  float worstCenter = 0.0f, worstHeading = 0.0f, worstSize = 0.0f, worstPixels = 0.0f;
   for (int f = 0; f < 3; ++f) {
     const GlobalCamera cam = randomCamera(rng, 2.0f);
     const auto rb = frame(renderer, cam, settings);
@@ -337,6 +338,16 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
       worstHeading = std::max(worstHeading, std::abs(turn));
       worstSize = std::max({worstSize, std::abs(q.size.x - tile.frame.w * in.scale),
                             std::abs(q.size.y - tile.size.x * in.scale)});
+      // The frame's square: its centre's and top edge's rows on the 160x120 screen.
+      const glm::mat4 viewProj = cam.projection(160.0f / 120.0f) * cam.view();
+      const float half = 0.5f * std::max(q.size.x, q.size.y);
+      auto screenY = [&](float dy) {
+        const glm::vec4 p = viewProj * glm::vec4(center + glm::vec3(0.0f, dy, 0.0f), 1.0f);
+        return p.w > 0.0f ? 60.0f * p.y / p.w : NAN;
+      };
+      const float side = std::abs(screenY(half) - screenY(0.0f)) * 2.0f + 2.0f;
+      if (std::isfinite(side)) worstPixels = std::max(worstPixels, std::abs(q.size.z - side) / side);
+      else EXPECT_TRUE(std::isinf(q.size.z));
     }
   }
   EXPECT_GT(impostors, 6000u);
@@ -344,6 +355,7 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   EXPECT_LT(worstCenter, 1e-3f);
   EXPECT_LT(worstHeading, 1e-4f);
   EXPECT_LT(worstSize, 1e-5f);
+  EXPECT_LT(worstPixels, 1e-4f);
 }
 
 // The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen

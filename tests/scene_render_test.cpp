@@ -123,6 +123,46 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
   EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
 }
 
+// An impostor casts its shadow while its frame on screen is at least CrowdRenderOptions::
+// shadowPixels, and none when smaller. The humanoid of the test above as an impostor (LOD
+// thresholds out of reach), its frame about 30 pixels on this screen.
+TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
+  const Crowd crowd = oneCharacter();
+  ASSERT_EQ(crowd.instances.size(), 1u);
+  const Character stadium = twoRowStadium();
+  GlobalCamera cam;
+  cam.position = {0.0f, 9.0f, 2.5f};
+  cam.lookAt = {0.0f, 0.0f, 0.0f};
+  render::SceneRenderOptions options;
+  options.lighting.direction = glm::normalize(glm::vec3(-1.5f, -1.0f, 0.0f));
+  options.lighting.shadowStrength = 1.0f;
+  options.lod.pixels[0] = options.lod.pixels[1] = 1e9f;  // every character an impostor
+  float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
+  auto render = [&](float shadowPixels, bool shadows) {
+    render::SceneRenderOptions o = options;
+    o.crowd.shadowPixels = shadowPixels;
+    o.lighting.shadows = shadows;
+    render::SceneRenderer renderer(*ctx_, crowd, &stadium, render::kOffscreenColorFormat, render::kDepthFormat,
+                                   1, o);
+    auto px = renderScene(*ctx_, renderer, cam);
+    const auto rb = renderer.crowd().readBack();
+    EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
+    framePixels = rb.impostorQuads[0].size.z;
+    return px;
+  };
+  const auto unshadowed = render(0.0f, false);
+  const auto allCast = render(0.0f, true), below = render(10.0f, true), noneCast = render(1000.0f, true);
+  // Where the sun projects the chest onto the pitch (as above).
+  const glm::vec3 d = options.lighting.direction;
+  const glm::vec3 shadow = glm::vec3(0.0f, 1.2f, 0.0f) + d * (1.2f / -d.y);
+  EXPECT_GT(framePixels, 10.0f);
+  EXPECT_LT(framePixels, 1000.0f);
+  const float lit = luminanceAt(unshadowed, cam, shadow);
+  EXPECT_LT(luminanceAt(allCast, cam, shadow), 0.8f * lit);
+  EXPECT_LT(luminanceAt(below, cam, shadow), 0.8f * lit);  // 10 px: the frame is larger, it casts
+  EXPECT_TRUE(noneCast == unshadowed);  // nothing else casts a shadow here
+}
+
 // Scenery of a one-sided material (glTF's default) is culled from behind; a double-sided one is
 // drawn from both sides. From under the pitch: the sky where the pitch is one-sided, grass where
 // it is double-sided.

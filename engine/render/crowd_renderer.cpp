@@ -590,6 +590,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
     gpu::CrowdFrameGpu light = f;
     light.viewProj = sh.viewProj;
     light.viewport = glm::vec4(sh.mapSize, 0.0f, 0.0f);
+    light.shadow.w = options_.shadowPixels;
     light.cameraPosition = glm::vec4(sh.eye, camera.time);
     std::memcpy(shadowFrames_[slot].mapped(), &light, sizeof light);
   }

@@ -251,7 +251,9 @@ struct CrowdFrameGpu {
                         // (0: none; r | weighting mode << 8), z draw-list entries per bucket,
                         // w 1: colour by LOD
   mat4 lightViewProj;   // world -> the sun's shadow map (uv = ndc.xy / 2 + 1/2, depth = ndc.z)
-  vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units)
+  vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units),
+                        // w (the shadow pass's frame) the smallest impostor that casts a shadow
+                        // (ImpostorQuadGpu.size.z; 0 in the colour pass's)
   vec4 viewport;        // x, y this pass's viewport size (pixels)
 };
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 432);
@@ -306,7 +308,8 @@ VANTAGE_CHECK_LAYOUT(ImpostorTileGpu, 16);
 // of each pass only turns it towards its camera: on lavapipe the vertex stage is one thread).
 struct ImpostorQuadGpu {
   vec4 center;  // xyz world centre of the pose's frame, w heading (the character's +Z around +Y)
-  vec4 size;    // x width, y height (world)
+  vec4 size;    // x width, y height (world), z the frame's side on this frame's screen (pixels;
+                // +inf where it reaches behind the camera)
   uvec4 tile;   // x atlas row (the key pose), y the tint as packed RGBA8, sRGB-encoded like the atlas
 };
 VANTAGE_CHECK_LAYOUT(ImpostorQuadGpu, 48);

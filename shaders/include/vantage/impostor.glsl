@@ -1,11 +1,16 @@
 // Far characters (impostors): what crowd_impostor.vert (quads) and crowd_impostor_point.vert
 // (point sprites) share. Needs: quadTexels, quadTexelsUint (ImpostorQuadGpu as 3 texels: center,
-// size as floats, tile as uints), tileTexels (ImpostorTileGpu, 1 texel each).
+// size as floats, tile as uints), tileTexels (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu).
 
 ImpostorQuadGpu impostorQuad(uint slot) {
   const int t = int(slot) * 3;
   return ImpostorQuadGpu(texelFetch(quadTexels, t), texelFetch(quadTexels, t + 1), texelFetch(quadTexelsUint, t + 2));
 }
+
+// The shadow pass leaves out impostors smaller on screen than frame.shadow.w (the colour pass's is
+// 0): their vertices go to kLeftOut, outside the clip volume, where the clipper drops them.
+const vec4 kLeftOut = vec4(2.0, 2.0, 2.0, 1.0);
+bool impostorLeftOut(ImpostorQuadGpu q) { return q.size.z < frame.shadow.w; }
 
 // The quad's horizontal axis, facing `toCamera` (the quad turns about +Y only).
 vec3 impostorRight(vec3 toCamera) {
