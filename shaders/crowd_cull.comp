@@ -10,6 +10,7 @@
 // just those (measured at 100,000 instances, 26,000 visible: the frame with nothing drawn
 // 8.2 -> 6.9 ms).
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "vantage/gpu_types.h"
 
 layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
@@ -23,21 +24,31 @@ layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
 
 void main() {
   const uint index = gl_GlobalInvocationID.x;
-  if (index >= frame.counts.x) return;
+  // Every invocation of a subgroup takes part in the slot count below; those past the end are
+  // neither visible nor stored.
+  const bool instance = index < frame.counts.x;
   // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
   // is a gather (and every store dear). The world bound against the six planes (conservative);
   // a culled instance stores nothing unless it just left the view.
-  const vec4 bound = texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + 11);
+  const vec4 bound = texelFetch(instanceTexels, int(min(index, frame.counts.x - 1u)) * VANTAGE_INSTANCE_TEXELS + 11);
   // Culling off (counts.w 0) folds into the test, not a branch of its own (docs/OVERVIEW.md, shaders/).
-  bool visible = true;
+  bool visible = instance;
   for (int p = 0; p < 6; ++p)
     if (dot(frame.frustum[p].xyz, bound.xyz) + frame.frustum[p].w < -bound.w && frame.counts.w != 0u) visible = false;
+  // One atomic per subgroup takes the visible invocations' slots, in invocation order: on
+  // lavapipe atomics run lane by lane, contended by both cores (the cull pass at 100,000
+  // instances: about 0.5 ms faster).
+  const uvec4 ballot = subgroupBallot(visible);
+  uint first = 0u;
+  if (subgroupElect()) first = atomicAdd(counters.visible.x, subgroupBallotBitCount(ballot));
+  first = subgroupBroadcastFirst(first);
   if (!visible) {
-    if (states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
+    if (instance && states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
     return;
   }
-  const uint slot = atomicAdd(counters.visible.x, 1u);
+  const uint slot = first + subgroupBallotExclusiveBitCount(ballot);
   visibleList[slot] = index;
-  // The map pass's group count (its y and z are reset to 1).
-  atomicMax(counters.dispatchMap.x, slot / VANTAGE_CROWD_GROUP_SIZE + 1u);
+  // The map pass's group count (its y and z are reset to 1): the slot that opens each group
+  // raises it; slots are taken without gaps.
+  if (slot % VANTAGE_CROWD_GROUP_SIZE == 0u) atomicMax(counters.dispatchMap.x, slot / VANTAGE_CROWD_GROUP_SIZE + 1u);
 }

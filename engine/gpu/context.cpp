@@ -307,6 +307,13 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
       !have.features.drawIndirectFirstInstance)
     return Error{ctx->info_.name + ": lacks dynamicRendering, synchronization2, drawIndirectCount "
                                    "or drawIndirectFirstInstance"};
+  // The cull pass counts its visible instances with one atomic per subgroup (subgroup ballot).
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vkGetPhysicalDeviceProperties2(ctx->physical_, &props2);
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
+    return Error{ctx->info_.name + ": lacks subgroup ballot operations in compute shaders"};
 
   VkPhysicalDeviceVulkan13Features use13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   use13.dynamicRendering = VK_TRUE;
