@@ -88,63 +88,61 @@ struct StandView {
   }
 };
 
-TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
-  // One standing humanoid in the middle of the procedural pitch, the sun low from +x.
-  const Crowd crowd = oneCharacter();
-  ASSERT_EQ(crowd.instances.size(), 1u);
-  const Character stadium = twoRowStadium();
-
+// One standing humanoid in the middle of the procedural pitch, seen from above, the sun low from
+// +x; `shadow` is where the sun projects its chest (1.2 m up: the humanoid is 1.75 m tall) onto
+// the pitch (y = 0), clear of the body seen from above (arms reach 0.9 m).
+struct CharacterInTheSun {
+  Crowd crowd = oneCharacter();
+  Character stadium = twoRowStadium();
   GlobalCamera cam;
-  cam.position = {0.0f, 9.0f, 2.5f};
-  cam.lookAt = {0.0f, 0.0f, 0.0f};
-  render::SceneRenderOptions lit, unshadowed;
-  lit.lighting.direction = glm::normalize(glm::vec3(-1.5f, -1.0f, 0.0f));
-  lit.lighting.shadowStrength = 1.0f;
-  unshadowed.lighting = lit.lighting;
-  unshadowed.lighting.shadows = false;
-  render::SceneRenderer withShadows(*ctx_, crowd, &stadium, render::kOffscreenColorFormat,
-                                    render::kDepthFormat, 1, lit);
-  render::SceneRenderer without(*ctx_, crowd, &stadium, render::kOffscreenColorFormat,
-                                render::kDepthFormat, 1, unshadowed);
-  const auto a = renderScene(*ctx_, withShadows, cam);
-  const auto b = renderScene(*ctx_, without, cam);
+  render::SceneRenderOptions options;
+  glm::vec3 shadow{0.0f};
+  CharacterInTheSun() {
+    cam.position = {0.0f, 9.0f, 2.5f};
+    cam.lookAt = {0.0f, 0.0f, 0.0f};
+    options.lighting.direction = glm::normalize(glm::vec3(-1.5f, -1.0f, 0.0f));
+    options.lighting.shadowStrength = 1.0f;
+    const glm::vec3 chest(0.0f, 1.2f, 0.0f), d = options.lighting.direction;
+    shadow = chest + d * (chest.y / -d.y);
+  }
+};
 
-  // Where the sun projects the chest (1.2 m up: the humanoid is 1.75 m tall) onto the pitch
-  // (y = 0): shadowed; the point as far on the sunny side: not. Both lie clear of the body
-  // seen from above (arms reach 0.9 m).
-  const glm::vec3 chest(0.0f, 1.2f, 0.0f);
-  const glm::vec3 d = lit.lighting.direction;
-  const glm::vec3 shadow = chest + d * (chest.y / -d.y);
-  const glm::vec3 sunny = glm::vec3(-shadow.x, 0.0f, -shadow.z);
-  ASSERT_GT(glm::length(glm::vec2(shadow.x, shadow.z)), 1.2f);
-  EXPECT_LT(luminanceAt(a, cam, shadow), 0.8f * luminanceAt(b, cam, shadow));
-  EXPECT_NEAR(luminanceAt(a, cam, sunny), luminanceAt(b, cam, sunny), 2.0f);
+TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
+  const CharacterInTheSun v;
+  ASSERT_EQ(v.crowd.instances.size(), 1u);
+  render::SceneRenderOptions unshadowed = v.options;
+  unshadowed.lighting.shadows = false;
+  render::SceneRenderer withShadows(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
+                                    render::kDepthFormat, 1, v.options);
+  render::SceneRenderer without(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
+                                render::kDepthFormat, 1, unshadowed);
+  const auto a = renderScene(*ctx_, withShadows, v.cam);
+  const auto b = renderScene(*ctx_, without, v.cam);
+
+  // Where the sun projects the chest: shadowed; the point as far on the sunny side: not.
+  const glm::vec3 sunny = glm::vec3(-v.shadow.x, 0.0f, -v.shadow.z);
+  ASSERT_GT(glm::length(glm::vec2(v.shadow.x, v.shadow.z)), 1.2f);
+  EXPECT_LT(luminanceAt(a, v.cam, v.shadow), 0.8f * luminanceAt(b, v.cam, v.shadow));
+  EXPECT_NEAR(luminanceAt(a, v.cam, sunny), luminanceAt(b, v.cam, sunny), 2.0f);
   // Far from the character the two frames agree too: no self-shadowing of the pitch.
-  EXPECT_NEAR(luminanceAt(a, cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, cam, {1.0f, 0.0f, 1.5f}), 2.0f);
+  EXPECT_NEAR(luminanceAt(a, v.cam, {1.0f, 0.0f, 1.5f}), luminanceAt(b, v.cam, {1.0f, 0.0f, 1.5f}), 2.0f);
 }
 
 // An impostor casts its shadow while its frame on screen is at least CrowdRenderOptions::
 // shadowPixels, and none when smaller. The humanoid of the test above as an impostor (LOD
 // thresholds out of reach), its frame about 30 pixels on this screen.
 TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
-  const Crowd crowd = oneCharacter();
-  ASSERT_EQ(crowd.instances.size(), 1u);
-  const Character stadium = twoRowStadium();
-  GlobalCamera cam;
-  cam.position = {0.0f, 9.0f, 2.5f};
-  cam.lookAt = {0.0f, 0.0f, 0.0f};
-  render::SceneRenderOptions options;
-  options.lighting.direction = glm::normalize(glm::vec3(-1.5f, -1.0f, 0.0f));
-  options.lighting.shadowStrength = 1.0f;
-  options.lod.pixels[0] = options.lod.pixels[1] = 1e9f;  // every character an impostor
+  CharacterInTheSun v;
+  ASSERT_EQ(v.crowd.instances.size(), 1u);
+  v.options.lod.pixels[0] = v.options.lod.pixels[1] = 1e9f;  // every character an impostor
   float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
   auto render = [&](float shadowPixels, bool shadows) {
-    render::SceneRenderOptions o = options;
+    render::SceneRenderOptions o = v.options;
     o.crowd.shadowPixels = shadowPixels;
     o.lighting.shadows = shadows;
-    render::SceneRenderer renderer(*ctx_, crowd, &stadium, render::kOffscreenColorFormat, render::kDepthFormat,
-                                   1, o);
-    auto px = renderScene(*ctx_, renderer, cam);
+    render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
+                                   render::kDepthFormat, 1, o);
+    auto px = renderScene(*ctx_, renderer, v.cam);
     const auto rb = renderer.crowd().readBack();
     EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
     framePixels = rb.impostorQuads[0].size.z;
@@ -152,14 +150,11 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
   };
   const auto unshadowed = render(0.0f, false);
   const auto allCast = render(0.0f, true), below = render(10.0f, true), noneCast = render(1000.0f, true);
-  // Where the sun projects the chest onto the pitch (as above).
-  const glm::vec3 d = options.lighting.direction;
-  const glm::vec3 shadow = glm::vec3(0.0f, 1.2f, 0.0f) + d * (1.2f / -d.y);
   EXPECT_GT(framePixels, 10.0f);
   EXPECT_LT(framePixels, 1000.0f);
-  const float lit = luminanceAt(unshadowed, cam, shadow);
-  EXPECT_LT(luminanceAt(allCast, cam, shadow), 0.8f * lit);
-  EXPECT_LT(luminanceAt(below, cam, shadow), 0.8f * lit);  // 10 px: the frame is larger, it casts
+  const float lit = luminanceAt(unshadowed, v.cam, v.shadow);
+  EXPECT_LT(luminanceAt(allCast, v.cam, v.shadow), 0.8f * lit);
+  EXPECT_LT(luminanceAt(below, v.cam, v.shadow), 0.8f * lit);  // 10 px: the frame is larger, it casts
   EXPECT_TRUE(noneCast == unshadowed);  // nothing else casts a shadow here
 }
 
