@@ -35,12 +35,13 @@ void main() {
   bool visible = instance;
   for (int p = 0; p < 6; ++p)
     if (dot(frame.frustum[p].xyz, bound.xyz) + frame.frustum[p].w < -bound.w && frame.counts.w != 0u) visible = false;
-  // One atomic per subgroup takes the visible invocations' slots, in invocation order: on
-  // lavapipe atomics run lane by lane, contended by both cores (the cull pass at 100,000
-  // instances: about 0.5 ms faster).
+  // One atomic per subgroup with any visible takes their slots, in invocation order: on lavapipe
+  // atomics run lane by lane, contended by both cores (gpu_ms.cull at 100,000 instances:
+  // 5.1-7.1 -> 4.3-5.9 ms).
   const uvec4 ballot = subgroupBallot(visible);
+  const uint count = subgroupBallotBitCount(ballot);
   uint first = 0u;
-  if (subgroupElect()) first = atomicAdd(counters.visible.x, subgroupBallotBitCount(ballot));
+  if (count != 0u && subgroupElect()) first = atomicAdd(counters.visible.x, count);
   first = subgroupBroadcastFirst(first);
   if (!visible) {
     if (instance && states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;

@@ -55,7 +55,7 @@ struct CrowdRenderOptions {
   // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
   // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
   // thousands) and 0.1-0.6 % of a 100,000-character one (stand glimpsed between far characters),
-  // and the impostors' shadow pass at 100,000 costs 0-2 ms instead of 5-7. 0: every impostor casts.
+  // for about 5 ms less CPU time a 100,000-character frame (docs/PERFORMANCE.md). 0: all cast.
   float shadowPixels = 16.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
