@@ -24,13 +24,9 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 #include "vantage/impostor.glsl"
 
 void main() {
-  // One vertex per character: firstVertex is where the bucket's points start in the draw list.
+  // One vertex per character: firstVertex is where the bucket's points start in the draw list
+  // (in the shadow pass, its casters': crowd_map.comp).
   const ImpostorQuadGpu q = impostorQuad(texelFetch(drawListTexels, gl_VertexIndex).y);
-  if (impostorLeftOut(q)) {
-    gl_PointSize = 1.0;
-    gl_Position = kLeftOut;
-    return;
-  }
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   const vec3 right = impostorRight(toCamera);
   vec4 rect;

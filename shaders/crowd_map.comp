@@ -91,6 +91,7 @@ void main() {
 
   const bool impostor = lod == frame.options.x;
   bool point = false;  // an impostor drawn as a point sprite
+  float pixels = 0.0;  // an impostor's frame on screen (ImpostorQuadGpu.size.z)
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
     // Along the wave's path one pose usually holds from sample to sample (tabulated with them):
     // then no key view is searched.
@@ -107,7 +108,8 @@ void main() {
     q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
-    q.size.z = impostorPixels(q, point);
+    pixels = impostorPixels(q, point);
+    q.size.z = pixels;
     quads[slot] = q;
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;
@@ -126,6 +128,12 @@ void main() {
   if (point) {  // from the back of the bucket's list
     const uint k = atomicAdd(buckets[bucket].firstIndex, 1u);
     drawList[bucket * push.bucketCapacity + push.bucketCapacity - 1u - k] = uvec2(index, slot);
+    // Those large enough to cast a shadow again, in the archetype's caster region, for the
+    // shadow pass (the others' shadows fall a pixel or two beside them: CrowdRenderOptions).
+    if (pixels >= push.shadowPixels) {
+      const uint c = uint(atomicAdd(buckets[bucket].vertexOffset, 1));
+      drawList[(frame.counts.y + info.x) * push.bucketCapacity + c] = uvec2(index, slot);
+    }
     return;
   }
   const uint k = atomicAdd(buckets[bucket].instanceCount, 1u);

@@ -129,33 +129,46 @@ TEST_F(SceneRender, ShadowFallsWhereTheSunProjectsTheCharacter) {
 }
 
 // An impostor casts its shadow while its frame on screen is at least CrowdRenderOptions::
-// shadowPixels, and none when smaller. The humanoid of the test above as an impostor (LOD
-// thresholds out of reach), its frame about 30 pixels on this screen.
+// shadowPixels, and none when smaller, drawn as a point sprite (the shadow pass draws the map
+// pass's list of casters) or as a quad (the shadow pass's vertex shader leaves it out). The
+// humanoid of the test above as an impostor (LOD thresholds out of reach), its frame about 30
+// pixels on this screen.
 TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
   CharacterInTheSun v;
   ASSERT_EQ(v.crowd.instances.size(), 1u);
   v.options.lod.pixels[0] = v.options.lod.pixels[1] = 1e9f;  // every character an impostor
-  float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
-  auto render = [&](float shadowPixels, bool shadows) {
-    render::SceneRenderOptions o = v.options;
-    o.crowd.shadowPixels = shadowPixels;
-    o.lighting.shadows = shadows;
-    render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
-                                   render::kDepthFormat, 1, o);
-    auto px = renderScene(*ctx_, renderer, v.cam);
-    const auto rb = renderer.crowd().readBack();
-    EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
-    framePixels = rb.impostorQuads[0].size.z;
-    return px;
-  };
-  const auto unshadowed = render(0.0f, false);
-  const auto allCast = render(0.0f, true), below = render(10.0f, true), noneCast = render(1000.0f, true);
-  EXPECT_GT(framePixels, 10.0f);
-  EXPECT_LT(framePixels, 1000.0f);
-  const float lit = luminanceAt(unshadowed, v.cam, v.shadow);
-  EXPECT_LT(luminanceAt(allCast, v.cam, v.shadow), 0.8f * lit);
-  EXPECT_LT(luminanceAt(below, v.cam, v.shadow), 0.8f * lit);  // 10 px: the frame is larger, it casts
-  EXPECT_TRUE(noneCast == unshadowed);  // nothing else casts a shadow here
+  for (const bool point : {true, false}) {
+    SCOPED_TRACE(point ? "point sprite" : "quad");
+    float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
+    auto render = [&](float shadowPixels, bool shadows) {
+      render::SceneRenderOptions o = v.options;
+      o.crowd.shadowPixels = shadowPixels;
+      if (!point) o.crowd.pointSpritePixels = 0.0f;
+      o.lighting.shadows = shadows;
+      render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
+                                     render::kDepthFormat, 1, o);
+      auto px = renderScene(*ctx_, renderer, v.cam);
+      const auto rb = renderer.crowd().readBack();
+      EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
+      EXPECT_EQ(rb.counters.drawCount.z, point ? 1u : 0u);  // point records
+      // The shadow pass's point records: the character's, if it is a point sprite that casts.
+      const bool casts = point && rb.impostorQuads[0].size.z >= shadowPixels;
+      EXPECT_EQ(rb.counters.drawCount.w, casts ? 1u : 0u);
+      if (casts && rb.shadowPointDraws.size() == 1) {
+        EXPECT_EQ(rb.shadowPointDraws[0].indexCount, 1u);  // one vertex: this character
+      }
+      framePixels = rb.impostorQuads[0].size.z;
+      return px;
+    };
+    const auto unshadowed = render(0.0f, false);
+    const auto allCast = render(0.0f, true), below = render(10.0f, true), noneCast = render(1000.0f, true);
+    EXPECT_GT(framePixels, 10.0f);
+    EXPECT_LT(framePixels, 1000.0f);
+    const float lit = luminanceAt(unshadowed, v.cam, v.shadow);
+    EXPECT_LT(luminanceAt(allCast, v.cam, v.shadow), 0.8f * lit);
+    EXPECT_LT(luminanceAt(below, v.cam, v.shadow), 0.8f * lit);  // 10 px: the frame is larger, it casts
+    EXPECT_TRUE(noneCast == unshadowed);  // nothing else casts a shadow here
+  }
 }
 
 // Scenery of a one-sided material (glTF's default) is culled from behind; a double-sided one is

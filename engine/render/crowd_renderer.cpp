@@ -32,6 +32,10 @@ std::uint32_t skinnedVertexCapacity(std::uint32_t instances, const CrowdRenderOp
                                     : std::clamp<std::uint32_t>(instances * 48u, 65536u, 3000000u);
 }
 
+// The draw list's regions of one entry per instance: one per (archetype, LOD) bucket, then one
+// per archetype for its point sprites that cast a shadow (gpu_types.h, DrawCommandGpu).
+std::uint32_t drawListRegions(std::uint32_t archetypes) { return archetypes * (VANTAGE_MAX_LODS + 1); }
+
 std::uint32_t packColor(const glm::vec4& c) {
   auto u8 = [](float v) { return std::uint32_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
   return u8(c.r) | u8(c.g) << 8 | u8(c.b) << 16 | u8(c.a) << 24;
@@ -165,7 +169,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
     poses += crowd.archetypes[a].viewSpace->poses().size();
   }
   const std::uint64_t n = std::max<std::size_t>(crowd.instances.size(), 1);
-  const std::uint64_t buckets = crowd.archetypes.size() * VANTAGE_MAX_LODS;
+  const std::uint64_t buckets = drawListRegions(std::uint32_t(crowd.archetypes.size()));
   const std::uint64_t range = ctx.limits().maxStorageBufferRange;
   const struct {
     const char* what;
@@ -252,10 +256,11 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const StaticData::Lod& l = d.lods[b];
     // Vertex-shader skinning pulls source vertices (absolute index); the compute path's draw
     // reads each character's skinned copy (index local to the level).
-    // The impostor level's firstIndex counts its point sprites (gpu_types.h, DrawCommandGpu).
+    // The impostor level's firstIndex counts its point sprites, vertexOffset those casting a
+    // shadow (gpu_types.h, DrawCommandGpu).
     const bool impostorLevel = options_.impostors && b % VANTAGE_MAX_LODS == kImpostorLevel;
     bucketTemplate_.push_back({l.indexCount, 0u, impostorLevel ? 0u : l.firstIndex,
-                               compute ? 0 : std::int32_t(l.firstVertex), b * capacity});
+                               compute || impostorLevel ? 0 : std::int32_t(l.firstVertex), b * capacity});
     bucketInfo.push_back({glm::uvec4(l.firstVertex, l.vertexCount, 0, 0)});
     lodMeshes_.push_back({l.firstVertex, l.vertexCount, l.firstIndex, l.indexCount});
   }
@@ -327,8 +332,12 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   pointDraws_ = Buffer(ctx_, recordBytes,
                        kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
-  drawList_ = Buffer(ctx_, VkDeviceSize{bucketCount_} * capacity * sizeof(glm::uvec2), kStorage | kTexels,
-                     MemoryDomain::kDevice);
+  shadowPointDraws_ = Buffer(ctx_, recordBytes,
+                             kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                             MemoryDomain::kDevice);
+  drawList_ = Buffer(ctx_, VkDeviceSize{drawListRegions(std::uint32_t(crowd.archetypes.size()))} * capacity *
+                               sizeof(glm::uvec2),
+                     kStorage | kTexels, MemoryDomain::kDevice);
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
                   kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   blendList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
@@ -391,7 +400,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
-  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}, {5, kSsbo, kCs}},
+  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}, {5, kSsbo, kCs},
+                      {6, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
@@ -482,7 +492,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
   // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
   // (allocated when first used).
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 37 * framesInFlight},
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 38 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 42 * framesInFlight}};
@@ -538,7 +548,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
         .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
-        .ssbo(pointDraws_).write(dev);
+        .ssbo(pointDraws_).ssbo(shadowPointDraws_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
         .texelsAt(3, texels_.stationsUint).ssbo(poses_).ssbo(parents_).ssbo(entries_).ssbo(stencils_)
         .ssbo(counters_).ssbo(instances_).ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_)
@@ -636,7 +646,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
-  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_, 0, 0};
+  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_, options_.shadowPixels, 0};
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
   // The visible list and its count are complete before the map pass is sized by them and reads
@@ -694,7 +704,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 
 void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
                                   VkDescriptorSet meshSet, VkPipeline impostor, VkPipeline points,
-                                  VkDescriptorSet impostorSet, CrowdParts parts) {
+                                  VkDescriptorSet impostorSet, CrowdParts parts, bool shadowPass) {
   if (parts.meshes) {
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, mesh);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, meshLayout, 0, 1, &meshSet, 0, nullptr);
@@ -714,8 +724,8 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
                                   offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
                                   bucketCount_, sizeof(gpu::DrawCommandGpu));
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
-    vkCmdDrawIndirectCount(cb, pointDraws_.handle(), 0, counters_.handle(),
-                           offsetof(gpu::CrowdCountersGpu, drawCount) + 2 * sizeof(std::uint32_t),
+    vkCmdDrawIndirectCount(cb, (shadowPass ? shadowPointDraws_ : pointDraws_).handle(), 0, counters_.handle(),
+                           offsetof(gpu::CrowdCountersGpu, drawCount) + (shadowPass ? 3 : 2) * sizeof(std::uint32_t),
                            bucketCount_, sizeof(gpu::DrawCommandGpu));
   }
 }
@@ -724,10 +734,10 @@ void CrowdRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot, bool skin
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)  // vertices are skinned already
     recordRecords(cb, drawSkinned_.pipeline, drawSkinned_.layout, s.drawSkinned, impostor_.pipeline,
-                  impostorPoints_, s.impostor, parts);
+                  impostorPoints_, s.impostor, parts, false);
   else
     recordRecords(cb, skinned ? draw_.pipeline : passThrough_, draw_.layout, s.draw,
-                  impostor_.pipeline, impostorPoints_, s.impostor, parts);
+                  impostor_.pipeline, impostorPoints_, s.impostor, parts, false);
   if (timestampsOpen_[slot]) {  // only a frame whose compute reset the queries is timed
     stamp(cb, timestamps_, 5 * slot + 4);
     timestampsOpen_[slot] = false;
@@ -740,10 +750,10 @@ void CrowdRenderer::recordShadow(VkCommandBuffer cb, std::uint32_t slot, CrowdPa
   const Sets& s = sets_[slot];
   if (options_.skinning == CrowdSkinning::kCompute)
     recordRecords(cb, shadowSkinned_, drawSkinned_.layout, s.shadowSkinned, shadowImpostor_,
-                  shadowImpostorPoints_, s.shadowImpostor, parts);
+                  shadowImpostorPoints_, s.shadowImpostor, parts, true);
   else
     recordRecords(cb, shadowDraw_, draw_.layout, s.shadowDraw, shadowImpostor_, shadowImpostorPoints_,
-                  s.shadowImpostor, parts);
+                  s.shadowImpostor, parts, true);
 }
 
 bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
@@ -784,7 +794,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &impostorInfo_, &impostorRows_, &impostorTiles_,
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &impostorInfo_, &impostorRows_, &impostorTiles_,
                           &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
@@ -885,6 +895,9 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
   r.pointDraws.resize(std::min(r.counters.drawCount.z, bucketCount_));
   if (!r.pointDraws.empty())
     copy(pointDraws_, r.pointDraws.size() * sizeof(gpu::DrawCommandGpu), r.pointDraws.data());
+  r.shadowPointDraws.resize(std::min(r.counters.drawCount.w, bucketCount_));
+  if (!r.shadowPointDraws.empty())
+    copy(shadowPointDraws_, r.shadowPointDraws.size() * sizeof(gpu::DrawCommandGpu), r.shadowPointDraws.data());
   return r;
 }
 

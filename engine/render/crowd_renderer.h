@@ -148,6 +148,8 @@ class CrowdRenderer {
     std::vector<gpu::DrawCommandGpu> impostorDraws;  // impostor records (drawCount.y)
     // Point-sprite impostor records (drawCount.z): VkDrawIndirectCommands in the first fields.
     std::vector<gpu::DrawCommandGpu> pointDraws;
+    // The shadow pass's point-sprite records (drawCount.w): the casters among the point sprites.
+    std::vector<gpu::DrawCommandGpu> shadowPointDraws;
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
     std::vector<gpu::ImpostorQuadGpu> impostorQuads;  // per visible slot (impostor slots only)
@@ -198,7 +200,7 @@ class CrowdRenderer {
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
-      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, impostorInfo_, impostorRows_,
+      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_, impostorInfo_, impostorRows_,
       impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -242,9 +244,11 @@ class CrowdRenderer {
     VkDescriptorSet shadowDraw, shadowSkinned, shadowImpostor;
   };
   std::vector<Sets> sets_;
+  // The draw records with these pipelines and sets; the shadow pass's point records are the
+  // casters' (shadowPointDraws_).
   void recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelineLayout meshLayout,
                      VkDescriptorSet meshSet, VkPipeline impostor, VkPipeline points,
-                     VkDescriptorSet impostorSet, CrowdParts parts);
+                     VkDescriptorSet impostorSet, CrowdParts parts, bool shadowPass);
 };
 
 }  // namespace vantage::render

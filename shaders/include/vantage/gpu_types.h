@@ -210,8 +210,10 @@ VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
 
 // VkDrawIndexedIndirectCommand, as the GPU writes it. In the map pass's per-bucket records of the
 // impostor level, firstIndex counts the characters drawn as point sprites: they fill the
-// bucket's draw-list entries from the end, the quads from the start. The point records
-// finalize writes are VkDrawIndirectCommands in the first four fields.
+// bucket's draw-list entries from the end, the quads from the start; vertexOffset counts those
+// point sprites that cast a shadow (CrowdCullPush.shadowPixels), listed again in the archetype's
+// caster region of the draw list (after the buckets' regions, one per archetype). The point
+// records finalize writes are VkDrawIndirectCommands in the first four fields.
 struct DrawCommandGpu {
   uint indexCount;
   uint instanceCount;
@@ -227,7 +229,7 @@ struct CrowdCountersGpu {
                          // z characters with a mesh (the blend list's length)
   uvec4 dispatchBlend;   // VkDispatchIndirectCommand for the blend pass (x, y, z), w unused
   uvec4 drawCount;       // x non-empty mesh records, y impostor quad records, z impostor point
-                         // records (draw counts)
+                         // records, w the shadow pass's point records (draw counts)
   uvec4 dispatchSkin;    // VkDispatchIndirectCommand for compute skinning: one group per blend-list entry
   uvec4 dispatchMap;     // VkDispatchIndirectCommand for the map pass (reset to (0, 1, 1))
 };
@@ -252,8 +254,8 @@ struct CrowdFrameGpu {
                         // w 1: colour by LOD
   mat4 lightViewProj;   // world -> the sun's shadow map (uv = ndc.xy / 2 + 1/2, depth = ndc.z)
   vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units),
-                        // w (the shadow pass's frame) the smallest impostor that casts a shadow
-                        // (ImpostorQuadGpu.size.z; 0 in the colour pass's)
+                        // w (the shadow pass's frame) the smallest impostor quad that casts a
+                        // shadow (ImpostorQuadGpu.size.z; 0 in the colour pass's)
   vec4 viewport;        // x, y this pass's viewport size (pixels)
 };
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 432);
@@ -346,8 +348,8 @@ VANTAGE_CHECK_LAYOUT(CrowdSkinnedGpu, 32);
 struct CrowdCullPush {
   uint bucketCapacity;  // draw-list entries reserved per bucket (= instance count)
   uint skinnedCapacity; // vertices in the compute-skinning output (0: vertex-shader skinning)
-  uint pad1;
-  uint pad2;
+  float shadowPixels;   // the smallest point sprite that casts a shadow (ImpostorQuadGpu.size.z)
+  uint pad;
 };
 VANTAGE_CHECK_LAYOUT(CrowdCullPush, 16);
 
