@@ -1,8 +1,8 @@
 // The GPU crowd pipeline (issue 4): per frame, compute passes cull (one thread per instance:
 // the frustum test, a list of the visible), map (one thread per visible character, dispatched
 // indirectly: LOD, path mapping, the impostors' pose and quad, compaction into per-(archetype,
-// LOD) draw lists and a list of the characters with a mesh), finalize (compacts non-empty draw
-// records, sizes the blend dispatch), stencil + blend + hierarchy + palette (one thread per
+// LOD) draw lists, per-archetype lists of the point sprites that cast a shadow, and a list of the
+// characters with a mesh), finalize (compacts non-empty draw records, sizes the blend dispatch), stencil + blend + hierarchy + palette (one thread per
 // character with a mesh, dispatched indirectly), then one vkCmdDrawIndexedIndirectCount over the
 // non-empty (archetype, LOD) records with vertex-shader skinning. Each pass runs over only the
 // characters that need its work: lavapipe executes every statement for every 8 invocations,
