@@ -151,8 +151,9 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
       const auto rb = renderer.crowd().readBack();
       EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
       EXPECT_EQ(rb.counters.drawCount.z, point ? 1u : 0u);  // point records
-      // The shadow pass's point records: the character's, if it is a point sprite that casts.
-      const bool casts = point && rb.impostorQuads[0].size.z >= shadowPixels;
+      // The shadow pass's point records: the character's, if it is a point sprite that casts
+      // (without shadows none).
+      const bool casts = shadows && point && rb.impostorQuads[0].size.z >= shadowPixels;
       EXPECT_EQ(rb.counters.drawCount.w, casts ? 1u : 0u);
       if (casts && rb.shadowPointDraws.size() == 1) {
         EXPECT_EQ(rb.shadowPointDraws[0].indexCount, 1u);  // one vertex: this character

@@ -646,7 +646,9 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
 
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
-  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_, options_.shadowPixels, 0};
+  // Without shadow maps no point sprite is listed as a caster.
+  const gpu::CrowdCullPush push{std::max(instanceCount_, 1u), skinnedCapacity_,
+                                shadows() ? options_.shadowPixels : INFINITY, 0};
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
   // The visible list and its count are complete before the map pass is sized by them and reads
