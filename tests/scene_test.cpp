@@ -365,6 +365,16 @@ TEST(ShadowReceivers, EveryShadowedCellAndFewOthersReceive) {
   EXPECT_FALSE(receives[cellTriangle(1, 6)]);   // beside
 }
 
+// Without casters nothing is shadowed, not even triangles the test cannot place (out-of-range
+// indices, non-finite corners), whatever the margin.
+TEST(ShadowReceivers, WithoutCastersNoTriangleReceives) {
+  const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {NAN, 0, 0}};
+  const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 1, 3, 0, 1, 9};
+  const glm::mat4 clip = sunClip(glm::normalize(glm::vec3(1.0f, -0.8f, 0.0f)), glm::vec3(0.0f), 16.0f);
+  const std::vector<bool> receives = shadowReceivers(positions, indices, {}, clip, 8.0f);
+  EXPECT_EQ(receives, std::vector<bool>(3, false));
+}
+
 TEST(ShadowReceivers, MostOfTheWavePitchIsOutOfReach) {
   auto scene = loadScene(kWave + "/scene.json");
   ASSERT_TRUE(scene.ok()) << scene.error().message;

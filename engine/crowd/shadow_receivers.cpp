@@ -42,6 +42,9 @@ std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions,
                                   std::span<const std::uint32_t> indices,
                                   std::span<const BoundingSphere> casters,
                                   const glm::mat4& lightViewProj, float margin) {
+  // No casters, no shadow: nothing to test (with a wide margin each triangle would scan the
+  // whole grid: without shadows the scene renderer's margin is a 1x1 map's 8 texels).
+  if (casters.empty()) return std::vector<bool>(indices.size() / 3, false);
   // A sphere of radius r spans r times each row's length in an affine (orthographic) projection.
   const glm::mat4 t = glm::transpose(lightViewProj);
   const glm::vec3 scale(glm::length(glm::vec3(t[0])), glm::length(glm::vec3(t[1])),

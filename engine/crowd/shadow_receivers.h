@@ -18,7 +18,8 @@ namespace vantage {
 // [0, 1] growing away from the sun), as the shadow map uses it. Triangle t (corners
 // positions[indices[3t + k]]) may be shadowed when some caster's bound, seen from the sun,
 // overlaps the triangle grown by `margin` (clip-space units: the lookup's normal offset and
-// filter footprint) and lies nearer the sun than the triangle's farthest point.
+// filter footprint) and lies nearer the sun than the triangle's farthest point. Without casters
+// no triangle is.
 std::vector<bool> shadowReceivers(std::span<const glm::vec3> positions,
                                   std::span<const std::uint32_t> indices,
                                   std::span<const BoundingSphere> casters,
