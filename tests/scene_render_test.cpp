@@ -142,7 +142,7 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
     float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
     auto render = [&](float shadowPixels, bool shadows) {
       render::SceneRenderOptions o = v.options;
-      o.crowd.shadowPixels = shadowPixels;
+      o.lighting.shadowPixels = shadowPixels;  // the scene renderer passes it to the crowd's
       if (!point) o.crowd.pointSpritePixels = 0.0f;
       o.lighting.shadows = shadows;
       render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,

@@ -31,6 +31,7 @@ TEST(SceneFile, MexicanWaveLoads) {
   // Its sun: shadows on, travelling down and away from the first camera.
   EXPECT_TRUE(scene->lighting.shadows);
   EXPECT_EQ(scene->lighting.shadowMapSize, 1024u);
+  EXPECT_EQ(scene->lighting.shadowPixels, 16.0f);  // the default
   EXPECT_NEAR(glm::length(scene->lighting.direction), 1.0f, 1e-5f);
   EXPECT_LT(scene->lighting.direction.y, 0.0f);
   // Placed by ray casts on the stands: every character stands on a tread (height a multiple of
@@ -125,6 +126,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"ShadowsNotBoolean", "\"shadows\": true", "\"shadows\": \"yes\"", "lights.sun.shadows: expected true or false"},
         BadScene{"ShadowMapTooSmall", "\"shadowMapSize\": 1024", "\"shadowMapSize\": 100", "lights.sun.shadowMapSize: must be in [256, 8192]"},
         BadScene{"NegativeIntensity", "\"intensity\": 1.7", "\"intensity\": -1", "lights.sun.intensity"},
+        BadScene{"NegativeShadowPixels", "\"shadowStrength\": 0.8", "\"shadowStrength\": 0.8, \"shadowPixels\": -2",
+                 "lights.sun.shadowPixels: must be in [0, 100000] pixels"},
         BadScene{"UnknownLightKey", "\"skyZenith\"", "\"skyTop\"", "lights.skyTop: unknown key"},
         BadScene{"LodPixelsOutOfOrder", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [40, 90]",
                  "render.lodPixels: the full mesh's threshold must be >= the simplified mesh's"},
@@ -188,6 +191,20 @@ TEST(SceneFile, LodPixelsSetTheLevelThresholds) {
   EXPECT_EQ(scene->lod.pixels[0], 120.0f);
   EXPECT_EQ(scene->lod.pixels[1], 60.5f);
   EXPECT_EQ(scene->lod.pixels[2], 0.0f);
+}
+
+TEST(SceneFile, SunShadowPixelsSetTheSmallestCaster) {
+  const std::string path = kWave + "/shadow_pixels.json.tmp";
+  std::ofstream(path) << R"({"format": "vantage-scene", "version": 1,
+    "archetypes": [{"name": "blue", "viewSpace": "wave_blue.json"}],
+    "crowd": {"characters": 10},
+    "camera": {"keys": [{"time": 0, "position": [0, 6, 11], "lookAt": [0, 3, -20]},
+                        {"time": 4, "position": [11, 6, 0], "lookAt": [-30, 3, 0]}]},
+    "lights": {"sun": {"shadowPixels": 0}}})";
+  auto scene = loadScene(path);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->lighting.shadowPixels, 0.0f);  // every impostor casts
 }
 
 TEST(SceneFile, CameraPathWithOneKeyframeIsRefused) {

@@ -19,6 +19,9 @@ struct Lighting {
   bool shadows = true;                // the sun's shadow map (crowd scenes)
   std::uint32_t shadowMapSize = 1024;  // texels per side
   float shadowStrength = 0.85f;        // 1: shadowed surfaces get ambient light only
+  // Far characters (impostors) smaller on screen than this many pixels cast no shadow
+  // (render::CrowdRenderOptions::shadowPixels; 0: all cast).
+  float shadowPixels = 16.0f;
 };
 
 }  // namespace vantage

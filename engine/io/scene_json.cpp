@@ -263,7 +263,7 @@ Status parseLights(const Json& doc, Lighting& l) {
   const Json& s = j["sun"];
   VANTAGE_RETURN_IF_ERROR(json::requireObject(s, "lights.sun"));
   VANTAGE_RETURN_IF_ERROR(json::checkKeys(s, "lights.sun", {"direction", "color", "intensity", "shadows",
-                                                           "shadowMapSize", "shadowStrength"}));
+                                                           "shadowMapSize", "shadowStrength", "shadowPixels"}));
   if (s.contains("direction")) {
     VANTAGE_TRY(d, json::toVec3(s["direction"], "lights.sun.direction"));
     if (!(d->y < 0.0f))
@@ -289,6 +289,11 @@ Status parseLights(const Json& doc, Lighting& l) {
     VANTAGE_TRY(v, json::toFloat(s["shadowStrength"], "lights.sun.shadowStrength"));
     if (*v < 0.0f || *v > 1.0f) return Error{"lights.sun.shadowStrength: must be in [0, 1]"};
     l.shadowStrength = *v;
+  }
+  if (s.contains("shadowPixels")) {
+    VANTAGE_TRY(v, json::toFloat(s["shadowPixels"], "lights.sun.shadowPixels"));
+    if (!(*v >= 0.0f && *v <= 100000.0f)) return Error{"lights.sun.shadowPixels: must be in [0, 100000] pixels"};
+    l.shadowPixels = *v;
   }
   return Ok{};
 }

@@ -56,6 +56,7 @@ struct CrowdRenderOptions {
   // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
   // thousands) and 0.1-0.6 % of a 100,000-character one (stand glimpsed between far characters),
   // for about 5 ms less CPU time a 100,000-character frame (docs/PERFORMANCE.md). 0: all cast.
+  // SceneRenderer takes it from Lighting::shadowPixels (a scene's lights.sun.shadowPixels).
   float shadowPixels = 16.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison

@@ -53,6 +53,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
     co.shadowMaps = views;
     co.shadowSampler = shadowSampler_;
     co.shadowPassImage = shadowPassImage_.view();
+    co.shadowPixels = l.shadowPixels;
   }
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,

@@ -93,6 +93,7 @@ assert sorted(phases) == sorted(["scene", "context", "layout", "renderer", "firs
 assert all(v >= 0 for v in phases.values()) and phases["renderer"] > 0 and phases["first_frame"] > 0
 assert abs(sum(phases.values()) - d["startup_ms"]) < 1e-6 * d["startup_ms"] + 1e-3
 assert d["input"].endswith("two_lookats_2.json") and d["shadows"] is False  # the grid: no stands
+assert d["lod_pixels"] == [90, 40] and d["shadow_pixels"] == 16  # the defaults
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
               "point_sprites", "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",

@@ -451,6 +451,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   out["input"] = args->positional[0];
   out["shadows"] = scene.lighting.shadows && options->shadows;  // the sun's shadow pass drawn
   out["lod_pixels"] = {scene.lod.pixels[0], scene.lod.pixels[1]};  // render.lodPixels
+  out["shadow_pixels"] = scene.lighting.shadowPixels;                // lights.sun.shadowPixels
   out["results"] = nlohmann::json::array();
   for (const BenchResult& r : results) {
     nlohmann::json j;
