@@ -169,7 +169,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
     poses += crowd.archetypes[a].viewSpace->poses().size();
   }
   const std::uint64_t n = std::max<std::size_t>(crowd.instances.size(), 1);
-  const std::uint64_t buckets = drawListRegions(std::uint32_t(crowd.archetypes.size()));
+  const std::uint64_t regions = drawListRegions(std::uint32_t(crowd.archetypes.size()));
   const std::uint64_t range = ctx.limits().maxStorageBufferRange;
   const struct {
     const char* what;
@@ -177,7 +177,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
   } buffers[] = {{"instances", n * sizeof(gpu::InstanceGpu)},
                  {"stencils", n * sizeof(gpu::StencilGpu)},
                  {"palettes", n * stride * sizeof(glm::mat4)},
-                 {"draw lists", buckets * n * sizeof(glm::uvec2)}};
+                 {"draw lists", regions * n * sizeof(glm::uvec2)}};
   for (const auto& b : buffers)
     if (b.bytes > range)
       return Error{std::to_string(crowd.instances.size()) + " characters need " +
@@ -188,7 +188,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
   // mesh draws the palettes and compute skinning's output as texels of 16 too, the vertex shaders
   // the draw lists as texels of 8 (texels_).
   for (const auto& [what, texels] : {std::pair{"instance data", n * VANTAGE_INSTANCE_TEXELS},
-                                     std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", buckets * n},
+                                     std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", regions * n},
                                      std::pair{"skinned vertices", 2 * std::uint64_t(skinnedVertexCapacity(std::uint32_t(n), options))}})
     if (texels > ctx.limits().maxTexelBufferElements)
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
