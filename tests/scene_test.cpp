@@ -177,16 +177,23 @@ TEST(WavePath, TableFollowsThePath) {
   }
 }
 
-TEST(SceneFile, LodPixelsSetTheLevelThresholds) {
-  const std::string path = kWave + "/lod_pixels.json.tmp";
+// A ten-character scene beside the wave's view spaces with `extra` (JSON members) added, loaded
+// from a temporary file `name` that is removed again.
+Result<Scene> loadSmallScene(const std::string& name, const std::string& extra) {
+  const std::string path = kWave + "/" + name;
   std::ofstream(path) << R"({"format": "vantage-scene", "version": 1,
     "archetypes": [{"name": "blue", "viewSpace": "wave_blue.json"}],
     "crowd": {"characters": 10},
     "camera": {"keys": [{"time": 0, "position": [0, 6, 11], "lookAt": [0, 3, -20]},
                         {"time": 4, "position": [11, 6, 0], "lookAt": [-30, 3, 0]}]},
-    "render": {"lodPixels": [120, 60.5]}})";
+    )" + extra + "}";
   auto scene = loadScene(path);
   std::filesystem::remove(path);
+  return scene;
+}
+
+TEST(SceneFile, LodPixelsSetTheLevelThresholds) {
+  auto scene = loadSmallScene("lod_pixels.json.tmp", R"("render": {"lodPixels": [120, 60.5]})");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_EQ(scene->lod.pixels[0], 120.0f);
   EXPECT_EQ(scene->lod.pixels[1], 60.5f);
@@ -194,15 +201,7 @@ TEST(SceneFile, LodPixelsSetTheLevelThresholds) {
 }
 
 TEST(SceneFile, SunShadowPixelsSetTheSmallestCaster) {
-  const std::string path = kWave + "/shadow_pixels.json.tmp";
-  std::ofstream(path) << R"({"format": "vantage-scene", "version": 1,
-    "archetypes": [{"name": "blue", "viewSpace": "wave_blue.json"}],
-    "crowd": {"characters": 10},
-    "camera": {"keys": [{"time": 0, "position": [0, 6, 11], "lookAt": [0, 3, -20]},
-                        {"time": 4, "position": [11, 6, 0], "lookAt": [-30, 3, 0]}]},
-    "lights": {"sun": {"shadowPixels": 0}}})";
-  auto scene = loadScene(path);
-  std::filesystem::remove(path);
+  auto scene = loadSmallScene("shadow_pixels.json.tmp", R"("lights": {"sun": {"shadowPixels": 0}})");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_EQ(scene->lighting.shadowPixels, 0.0f);  // every impostor casts
 }

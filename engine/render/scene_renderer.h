@@ -30,7 +30,9 @@ namespace vantage::render {
 
 struct SceneRenderOptions {
   Lighting lighting;
-  CrowdRenderOptions crowd;  // its shadowMaps and shadowSampler are the scene's own
+  // Its shadowMaps, shadowSampler, shadowPassImage and shadowPixels are the scene's own (the last
+  // from lighting.shadowPixels).
+  CrowdRenderOptions crowd;
   LodThresholds lod;
 };
 
