@@ -7,9 +7,17 @@
 # fragment shader), draw_llvm_vs_variant (a vertex shader), cs_co_variant (a compute shader) or
 # texfunc_* (a sampler). For measuring only: neither setup nor CI uses it.
 #
-#   bash tools/lavapipe_profile.sh build      # once, ~5 min on 2 cores, into $VANTAGE_MESA_DIR
+#   bash tools/lavapipe_profile.sh build      # once, ~3-5 min on 2 cores, into $VANTAGE_MESA_DIR
 #   bash tools/lavapipe_profile.sh record OUT.data -- build/tools/vantage bench SCENE --no-naive
 #   perf report -i OUT.data --no-children --sort dso,sym -g none [--time START,END]
+#   bash tools/lavapipe_profile.sh blocks -- build/tools/vantage bench SCENE --no-naive
+#
+# `blocks` counts, per fragment-shader variant, how many 4x4 blocks the rasterizer shaded (each
+# one call of the compiled shader): a measure of fill that the machine's speed hardly changes, for
+# comparing two variants of a frame where timings drift (docs/PERFORMANCE.md, ninth session). It
+# counts all the process draws, bench's other phases too (two runs of one bench command agreed
+# within 0.2 %): compare runs of the same command.
+# An older build (no `blocks`): run `build` again.
 #
 # `bench` also measures the other skinning mode and the ceilings after the measured frames:
 # `perf script -i OUT.data -F time,ip,sym,dso` shows when each phase ran, --time keeps one.
@@ -47,6 +55,78 @@ s = s.replace(anchor, '''   if (JIT && getenv("VANTAGE_PERF_JIT")) {
 ''' + anchor, 1)
 open(p, 'w').write(s)
 PY
+  # Fragment-shader calls per 4x4 block and shader variant, printed at exit when VANTAGE_FS_BLOCKS
+  # is set (the `blocks` command): what a frame's fill costs, counted, not timed.
+  /usr/bin/python3 - "mesa-$upstream/src/gallium/drivers/llvmpipe" <<'PY'
+import sys
+root = sys.argv[1]
+priv = root + '/lp_rast_priv.h'
+s = open(priv).read()
+anchor = 'static inline void\nlp_rast_shade_quads_all('
+assert anchor in s, 'lp_rast_priv.h changed: update the patch'
+s = s.replace(anchor, 'void vantage_count_fs_block(const struct lp_fragment_shader_variant *variant, int whole);\n\n' + anchor, 1)
+anchor = '   uint64_t mask = 0;\n   for (unsigned i = 0; i < scene->fb_max_samples; i++)\n      mask |= (uint64_t)0xffff << (16 * i);'
+assert anchor in s, 'lp_rast_priv.h changed: update the patch'
+s = s.replace(anchor, '   vantage_count_fs_block(variant, 1);\n' + anchor, 1)
+open(priv, 'w').write(s)
+rast = root + '/lp_rast.c'
+s = open(rast).read()
+counter = r'''
+/* Vantage: fragment-shader calls per 4x4 block and variant, printed at exit when
+ * VANTAGE_FS_BLOCKS is set (tools/lavapipe_profile.sh blocks). */
+#include <stdio.h>
+#include <stdlib.h>
+#define VANTAGE_SLOTS 512
+static struct {
+   const struct lp_fragment_shader_variant *variant;
+   unsigned shader, no, inputs, kill;
+   unsigned long partial, whole;
+} vantage_fs[VANTAGE_SLOTS];
+static int vantage_fs_on = -1;
+static void vantage_fs_dump(void)
+{
+   for (int i = 0; i < VANTAGE_SLOTS; i++)
+      if (vantage_fs[i].variant)
+         fprintf(stderr, "fs_blocks shader %u variant %u inputs %u kill %u partial %lu whole %lu\n",
+                 vantage_fs[i].shader, vantage_fs[i].no, vantage_fs[i].inputs, vantage_fs[i].kill,
+                 vantage_fs[i].partial, vantage_fs[i].whole);
+}
+void vantage_count_fs_block(const struct lp_fragment_shader_variant *variant, int whole)
+{
+   if (vantage_fs_on < 0) {
+      vantage_fs_on = getenv("VANTAGE_FS_BLOCKS") != NULL;
+      if (vantage_fs_on) atexit(vantage_fs_dump);
+   }
+   if (!vantage_fs_on) return;
+   unsigned h = (unsigned)(((uintptr_t)variant >> 4) * 2654435761u) % VANTAGE_SLOTS;
+   for (int k = 0; k < VANTAGE_SLOTS; k++, h = (h + 1) % VANTAGE_SLOTS) {
+      const struct lp_fragment_shader_variant *cur = __atomic_load_n(&vantage_fs[h].variant, __ATOMIC_ACQUIRE);
+      if (cur == variant) break;
+      if (!cur) {
+         const struct lp_fragment_shader_variant *expected = NULL;
+         if (__atomic_compare_exchange_n(&vantage_fs[h].variant, &expected, variant, 0,
+                                         __ATOMIC_ACQ_REL, __ATOMIC_ACQUIRE)) {
+            vantage_fs[h].shader = variant->shader->no;
+            vantage_fs[h].no = variant->no;
+            vantage_fs[h].inputs = variant->shader->info.base.num_inputs;
+            vantage_fs[h].kill = variant->shader->info.base.uses_kill;
+            break;
+         }
+         if (expected == variant) break;
+      }
+   }
+   __atomic_fetch_add(whole ? &vantage_fs[h].whole : &vantage_fs[h].partial, 1, __ATOMIC_RELAXED);
+}
+
+'''
+anchor = 'void\nlp_rast_shade_quads_mask_sample('
+assert anchor in s, 'lp_rast.c changed: update the patch'
+s = s.replace(anchor, counter + anchor, 1)
+anchor = '      /* run shader on 4x4 block */\n      BEGIN_JIT_CALL(state, task);'
+assert anchor in s, 'lp_rast.c changed: update the patch'
+s = s.replace(anchor, '      /* run shader on 4x4 block */\n      vantage_count_fs_block(variant, 0);\n      BEGIN_JIT_CALL(state, task);', 1)
+open(rast, 'w').write(s)
+PY
   printf "[binaries]\nllvm-config = '/usr/bin/llvm-config-15'\n" >llvm.ini
   # Debian's python3 (it has mako), whatever python3 comes first on PATH.
   rm -rf build
@@ -73,8 +153,26 @@ record() {
   return $status
 }
 
+# The command's fragment-shader calls per shader variant, most first: "shader S variant V (inputs
+# I, discard D): P partly + W wholly covered 4x4 blocks". S counts the fragment shaders the process
+# created, in order; a renderer's pipelines keep their order from run to run.
+blocks() {
+  [ -f "$icd" ] || { echo "no profiling build at $dir: run '$0 build' first" >&2; exit 1; }
+  [ "${1:-}" = "--" ] && shift
+  local log status=0
+  log=$(mktemp)
+  VK_DRIVER_FILES=$icd VANTAGE_FS_BLOCKS=1 "$@" 2>"$log" || status=$?
+  grep -v '^fs_blocks ' "$log" >&2 || true
+  grep -q '^fs_blocks ' "$log" || { echo "no block counts: $icd predates them, run '$0 build' again" >&2; status=1; }
+  grep '^fs_blocks ' "$log" | awk '{printf "%d shader %s variant %s (inputs %s, discard %s): %s partly + %s wholly covered 4x4 blocks\n", $11 + $13, $3, $5, $7, $9, $11, $13}' |
+    sort -rn | cut -d' ' -f2- || true
+  rm -f "$log"
+  return $status
+}
+
 case "${1:-}" in
   build) build ;;
   record) shift; [ $# -ge 2 ] || { echo "usage: $0 record OUT.data -- COMMAND..." >&2; exit 2; }; record "$@" ;;
-  *) echo "usage: $0 build | record OUT.data -- COMMAND..." >&2; exit 2 ;;
+  blocks) shift; [ $# -ge 1 ] || { echo "usage: $0 blocks -- COMMAND..." >&2; exit 2; }; blocks "$@" ;;
+  *) echo "usage: $0 build | record OUT.data -- COMMAND... | blocks -- COMMAND..." >&2; exit 2 ;;
 esac
