@@ -222,6 +222,41 @@ TEST_F(SceneRender, UnormTargetShowsTheFrameAnSrgbTargetShows) {
   EXPECT_LT(sum / double(pixels), 0.5);
 }
 
+// The procedural stands are drawn in relief (crowd/stadium.h: slopes whose fragment shader finds
+// the tread or riser under each pixel): from the pitch, close to the first rows, with the crowd
+// and its shadows, the frame is the one the steps themselves give, but for pixels along the
+// steps' edges and the seated characters' feet (the slope lies in front of the treads).
+TEST_F(SceneRender, ReliefStandsShowWhatTheStepsShow) {
+  const StandView view;
+  const Scene& scene = view.scene;
+  ASSERT_TRUE(scene.seatSurface.has_value());
+  ASSERT_GT(scene.stadium.materials[1].reliefRise, 0.0f);
+  auto settled = [&](const Character& stands, const GlobalCamera& camera) {
+    render::SceneRenderer renderer(*ctx_, scene.crowd, &stands, render::kOffscreenColorFormat,
+                                   render::kDepthFormat, 1, view.options);
+    renderScene(*ctx_, renderer, camera);  // both halves of the shadow map: two frames
+    return renderScene(*ctx_, renderer, camera);
+  };
+  GlobalCamera above = view.camera;  // the rows from above, the treads in view
+  above.position = {0.0f, 14.0f, -12.0f};
+  above.lookAt = {0.0f, 6.0f, -34.0f};
+  for (const GlobalCamera& camera : {view.camera, above}) {
+    const auto steps = settled(*scene.seatSurface, camera), relief = settled(scene.stadium, camera);
+    ASSERT_EQ(steps.size(), relief.size());
+    std::size_t differ = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < steps.size(); i += 4) {
+      int most = 0;
+      for (int c = 0; c < 3; ++c) most = std::max(most, std::abs(int(steps[i + c]) - int(relief[i + c])));
+      differ += most > 40;
+      sum += most;
+    }
+    const double pixels = double(steps.size() / 4);
+    EXPECT_LT(double(differ) / pixels, 0.03) << differ << " pixels differ by more than 40";
+    EXPECT_LT(sum / pixels, 4.0) << "mean difference (largest channel)";
+  }
+}
+
 TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
   const StandView view;
   const Scene& scene = view.scene;

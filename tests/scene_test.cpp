@@ -326,6 +326,51 @@ TEST(Stadium, TrianglesFaceTheirNormals) {
   EXPECT_FALSE(st.materials[0].doubleSided);
 }
 
+// The stands in relief (Material::reliefRise): each slope vertex lies on its row's front-edge oval
+// at the step's height (row coordinate u: y = u * rise, radii grown by u * depth); its normal is
+// the riser's, facing the pitch, and uv.y how fast u grows along the outward normal, checked by
+// stepping a centimetre out; the last row's tread stays flat at the steps' top; the pitch follows.
+TEST(Stadium, ReliefSlopesRunThroughTheStepsFrontEdges) {
+  StadiumOptions so;
+  so.rows = 20;
+  const Character relief = buildStadiumRelief(so), steps = buildStadium(so);
+  auto ovalAt = [&](const glm::vec3& p, float offset) {  // 0 on the oval grown by `offset`
+    const float rx = so.innerRadiusX + offset, rz = so.innerRadiusZ + offset;
+    return (p.x / rx) * (p.x / rx) + (p.z / rz) * (p.z / rz) - 1.0f;
+  };
+  std::size_t slopes = 0, checked = 0;
+  float top = -1.0f;
+  for (const Primitive& prim : relief.primitives) {
+    const Material& m = relief.materials[prim.material];
+    if (m.name == "pitch") continue;
+    slopes += m.reliefRise > 0.0f;
+    for (std::uint32_t v = prim.firstVertex; v < prim.firstVertex + prim.vertexCount; ++v) {
+      const Vertex& x = relief.vertices[v];
+      if (m.reliefRise == 0.0f) {  // the last tread
+        EXPECT_FLOAT_EQ(x.position.y, float(so.rows - 1) * so.rowRise);
+        top = std::max(top, x.position.y);
+        continue;
+      }
+      EXPECT_FLOAT_EQ(m.reliefRise, so.rowRise);
+      const float u = x.uv.x;
+      EXPECT_NEAR(x.position.y, u * so.rowRise, 1e-4f);
+      EXPECT_NEAR(ovalAt(x.position, u * so.rowDepth), 0.0f, 1e-5f);
+      EXPECT_NEAR(x.normal.y, 0.0f, 1e-6f);
+      EXPECT_LT(glm::dot(glm::vec2(x.normal.x, x.normal.z), glm::vec2(x.position.x, x.position.z)), 0.0f);
+      constexpr float kStep = 0.01f;
+      const glm::vec3 out = x.position - kStep * x.normal;
+      EXPECT_NEAR(ovalAt(out, (u + kStep * x.uv.y) * so.rowDepth), 0.0f, 2e-6f) << "vertex " << v;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(slopes, 3u);  // rows 0-8, 8-16, 16-19
+  EXPECT_GT(checked, 0u);
+  float stepsTop = -1.0f;
+  for (const Vertex& x : steps.vertices) stepsTop = std::max(stepsTop, x.position.y);
+  EXPECT_FLOAT_EQ(top, stepsTop);
+  EXPECT_EQ(relief.materials.back().name, "pitch");
+}
+
 // The sun's orthographic clip space around a sphere of the scene (as render/scene_renderer.cpp).
 glm::mat4 sunClip(const glm::vec3& direction, const glm::vec3& center, float radius) {
   const glm::vec3 d = glm::normalize(direction);
@@ -402,15 +447,15 @@ TEST(ShadowReceivers, MostOfTheWavePitchIsOutOfReach) {
   std::vector<glm::vec3> positions;
   for (const Vertex& v : st.vertices) positions.push_back(v.position);
   const glm::mat4 clip = sunClip(scene->lighting.direction, glm::vec3(0.0f), 80.0f);
-  // The stands' primitive, then the two pitch shades (crowd/stadium.cpp).
+  // The stands' primitives (concrete), and the pitch's two shades (crowd/stadium.cpp).
   std::size_t stands = 0, standsIn = 0, pitch = 0, pitchIn = 0;
-  for (std::size_t p = 0; p < st.primitives.size(); ++p) {
-    const Primitive& prim = st.primitives[p];
+  for (const Primitive& prim : st.primitives) {
     const std::span<const std::uint32_t> tris(st.indices.data() + prim.firstIndex, prim.indexCount);
     const std::vector<bool> receives = shadowReceivers(positions, tris, casters, clip, 8.0f / 1024.0f);
     const auto in = std::size_t(std::count(receives.begin(), receives.end(), true));
-    (p == 0 ? stands : pitch) += receives.size();
-    (p == 0 ? standsIn : pitchIn) += in;
+    const bool isPitch = st.materials[prim.material].name == "pitch";
+    (isPitch ? pitch : stands) += receives.size();
+    (isPitch ? pitchIn : standsIn) += in;
   }
   EXPECT_GT(standsIn, stands / 2) << standsIn << " of " << stands;  // the crowd sits on them
   EXPECT_LT(pitchIn, pitch / 2) << pitchIn << " of " << pitch;       // only along the stands' edge

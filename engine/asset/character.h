@@ -87,6 +87,11 @@ struct Material {
   glm::vec4 baseColorFactor{1.0f};
   std::uint32_t baseColorImage = kNoIndex;  // into Character::images
   bool doubleSided = false;
+  // Not glTF: stair steps drawn in relief (the procedural stands, crowd/stadium.h). The mesh is
+  // the slope through the steps' front edges; each vertex's uv holds (the row coordinate: 0 at
+  // the first front edge, 1 a row; how fast it grows along the vertex normal, rows a metre), its
+  // normal the risers' (facing the front), and this the risers' height (metres). 0: a surface.
+  float reliefRise = 0.0f;
 };
 
 enum class Interpolation : std::uint8_t { kStep, kLinear, kCubicSpline };

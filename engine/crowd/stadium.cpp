@@ -11,6 +11,19 @@ constexpr float kTwoPi = 6.28318530718f;
 
 glm::vec3 onOval(float rx, float rz, float a, float y) { return {rx * std::sin(a), y, rz * std::cos(a)}; }
 
+// The stands' Character before any geometry: one rigid node, the concrete material (index 0).
+Character emptyStands(const char* sourcePath) {
+  Character c;
+  c.sourcePath = sourcePath;
+  c.nodes.push_back(Node{"stadium", kNoIndex, Transform{}, 0});
+  c.palette.push_back({0, glm::mat4(1.0f)});
+  Material concrete;
+  concrete.name = "concrete";
+  concrete.baseColorFactor = glm::vec4(0.55f, 0.55f, 0.58f, 1.0f);
+  c.materials.push_back(concrete);
+  return c;
+}
+
 }  // namespace
 
 // The oval (radii rx, rz) at y = 0 in mown stripes across its length, two shades of grass
@@ -86,14 +99,7 @@ Character buildGround(float radius) {
 }
 
 Character buildStadium(const StadiumOptions& o) {
-  Character c;
-  c.sourcePath = "(procedural stadium)";
-  c.nodes.push_back(Node{"stadium", kNoIndex, Transform{}, 0});
-  c.palette.push_back({0, glm::mat4(1.0f)});
-  Material concrete;
-  concrete.name = "concrete";
-  concrete.baseColorFactor = glm::vec4(0.55f, 0.55f, 0.58f, 1.0f);
-  c.materials.push_back(concrete);
+  Character c = emptyStands("(procedural stadium)");
   // Per row: a tread (horizontal ring) then a riser (vertical ring) up to the next row.
   auto quadRing = [&](float rx0, float rz0, float y0, float rx1, float rz1, float y1, const glm::vec3& normalHint) {
     const std::uint32_t base = std::uint32_t(c.vertices.size());
@@ -126,6 +132,57 @@ Character buildStadium(const StadiumOptions& o) {
   p.indexCount = std::uint32_t(c.indices.size());
   c.primitives.push_back(p);
 
+  addPitch(c, o.innerRadiusX, o.innerRadiusZ);
+  return c;
+}
+
+Character buildStadiumRelief(const StadiumOptions& o) {
+  Character c = emptyStands("(procedural stadium, relief)");
+  Material steps = c.materials[0];
+  steps.reliefRise = o.rowRise;
+  c.materials.push_back(steps);
+  // A ring of quads between the ovals at row offsets s0 and s1 (metres out from the first row's
+  // front edge), at heights y0 and y1, counter-clockwise seen from above or from the pitch.
+  auto ring = [&](std::uint32_t material, float s0, float y0, float s1, float y1) {
+    Primitive p;
+    p.material = material;
+    p.firstVertex = std::uint32_t(c.vertices.size());
+    p.firstIndex = std::uint32_t(c.indices.size());
+    for (std::uint32_t k = 0; k <= o.segments; ++k) {
+      const float a = kTwoPi * float(k) / float(o.segments);
+      for (const float off : {s0, s1}) {
+        const float rx = o.innerRadiusX + off, rz = o.innerRadiusZ + off;
+        Vertex v;
+        v.position = onOval(rx, rz, a, off == s0 ? y0 : y1);
+        if (material == 1) {
+          // The oval's outward normal; the row offset grows along it by 1 / (its cosine with
+          // the direction both radii grow in, (sin a, cos a)) metres a metre.
+          const glm::vec2 n = glm::normalize(glm::vec2(std::sin(a) / rx, std::cos(a) / rz));
+          v.normal = -glm::vec3(n.x, 0.0f, n.y);  // a riser faces the pitch
+          v.uv = {off / o.rowDepth, 1.0f / (o.rowDepth * glm::dot(n, glm::vec2(std::sin(a), std::cos(a))))};
+        } else {
+          v.normal = glm::vec3(0, 1, 0);
+        }
+        c.vertices.push_back(v);
+      }
+    }
+    for (std::uint32_t k = 0; k < o.segments; ++k) {
+      const std::uint32_t i = p.firstVertex + 2 * k;
+      for (std::uint32_t idx : {i, i + 1, i + 2, i + 1, i + 3, i + 2}) c.indices.push_back(idx);
+    }
+    p.vertexCount = std::uint32_t(c.vertices.size()) - p.firstVertex;
+    p.indexCount = std::uint32_t(c.indices.size()) - p.firstIndex;
+    c.primitives.push_back(p);
+  };
+  // Rows 0 .. rows - 2 as slopes (front edge r at row offset r * depth, height r * rise), then the
+  // last row's tread, which has no riser behind it.
+  constexpr std::uint32_t kRowsPerSlope = 8;
+  const std::uint32_t last = o.rows - 1;
+  for (std::uint32_t r = 0; r < last; r += kRowsPerSlope) {
+    const std::uint32_t e = std::min(last, r + kRowsPerSlope);
+    ring(1, float(r) * o.rowDepth, float(r) * o.rowRise, float(e) * o.rowDepth, float(e) * o.rowRise);
+  }
+  ring(0, float(last) * o.rowDepth, float(last) * o.rowRise, float(o.rows) * o.rowDepth, float(last) * o.rowRise);
   addPitch(c, o.innerRadiusX, o.innerRadiusZ);
   return c;
 }

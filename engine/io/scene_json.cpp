@@ -71,8 +71,9 @@ Status parseStadium(const Json& doc, const std::string& folder, const std::strin
     auto c = importGltf(*resolved, {false});
     if (!c) return Error{"stadium.file: " + c.error().message};
     scene.stadium = std::move(c).value();
-  } else {
-    scene.stadium = buildStadium(o);
+  } else {  // seats on the steps; drawn in relief
+    scene.seatSurface = buildStadium(o);
+    scene.stadium = buildStadiumRelief(o);
   }
   scene.hasStadium = true;
   return Ok{};
@@ -318,7 +319,8 @@ Status layoutCrowd(Scene& scene, std::uint32_t characters) {
     fillStadiumGrid(scene.crowd, scene.layout);
     return Ok{};
   }
-  VANTAGE_TRY(seats, placeOnStadium(scene.stadium, seatCandidates(scene.stadiumOptions)));
+  VANTAGE_TRY(seats, placeOnStadium(scene.seatSurface ? *scene.seatSurface : scene.stadium,
+                                     seatCandidates(scene.stadiumOptions)));
   if (seats->size() < characters)
     return Error{"crowd.characters: " + std::to_string(characters) + " characters but the stadium has " +
                  std::to_string(seats->size()) + " seats (add stadium.rows)"};

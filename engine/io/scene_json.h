@@ -4,6 +4,7 @@
 // --asset-root). Errors: "FILE: JSON.PATH: problem".
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,11 @@ struct Scene {
   Crowd crowd;                  // archetypes loaded, instances laid out
   StadiumGridOptions layout;    // what laid them out (the grid, or the stadium's rows)
   // "stadium" layout: the stands the crowd sits on (procedural or the scene's own glTF), drawn
-  // with the crowd; the crowd was placed by ray casts onto it.
+  // with the crowd; the crowd was placed by ray casts onto it, or onto `seatSurface` when that
+  // is set: the procedural stands' steps, whose relief (buildStadiumRelief) `stadium` then is.
   bool hasStadium = false;
   Character stadium;
+  std::optional<Character> seatSurface;
   StadiumOptions stadiumOptions;
   CameraPath cameraPath;        // the global camera: look-at, direction, distance over time
   float fovYDegrees = 60.0f, nearPlane = 0.5f, farPlane = 400.0f;

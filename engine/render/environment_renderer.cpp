@@ -38,16 +38,21 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
     const std::vector<SkinnedVertex> rest = restVertices(*scenery);
     verts.resize(rest.size());
     for (const Primitive& p : scenery->primitives) {
-      const glm::vec4 color = scenery->materials[p.material].baseColorFactor;
+      const Material& m = scenery->materials[p.material];
+      const bool relief = m.reliefRise > 0.0f;
       for (std::uint32_t v = p.firstVertex; v < p.firstVertex + p.vertexCount; ++v) {
-        verts[v] = {glm::vec4(rest[v].position, 1.0f), glm::vec4(rest[v].normal, 0.0f), color};
+        // Relief steps carry their row coordinate, its gradient and the rows a metre upward.
+        const glm::vec2 uv = scenery->vertices[v].uv;
+        verts[v] = {glm::vec4(rest[v].position, relief ? uv.x : 1.0f), glm::vec4(rest[v].normal, relief ? uv.y : 0.0f),
+                    glm::vec4(glm::vec3(m.baseColorFactor), relief ? 1.0f / m.reliefRise : m.baseColorFactor.a)};
         boundsMin_ = glm::min(boundsMin_, rest[v].position);
         boundsMax_ = glm::max(boundsMax_, rest[v].position);
       }
       if (p.lod != 0) continue;
       for (std::uint32_t i = p.firstIndex; i < p.firstIndex + p.indexCount; ++i)
         indices.push_back(scenery->indices[i]);  // absolute
-      twoSided_.insert(twoSided_.end(), p.indexCount / 3, scenery->materials[p.material].doubleSided);
+      twoSided_.insert(twoSided_.end(), p.indexCount / 3, m.doubleSided && !relief);
+      relief_.insert(relief_.end(), p.indexCount / 3, relief);
     }
   }
   indexCount_ = std::uint32_t(indices.size());
@@ -78,6 +83,14 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
       desc.cullMode = twoSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
       pipelines_[shadowed][twoSided] = gpu::createGraphicsPipeline(dev, desc);
     }
+  if (std::find(relief_.begin(), relief_.end(), true) != relief_.end()) {
+    const FragmentConstants relief(colorFormat, true, true, true), reliefUnshadowed(colorFormat, true, false, true);
+    desc.cullMode = VK_CULL_MODE_BACK_BIT;
+    for (const bool shadowed : {false, true}) {
+      desc.vertexSpecialization = desc.fragmentSpecialization = shadowed ? relief.info() : reliefUnshadowed.info();
+      reliefPipelines_[shadowed] = gpu::createGraphicsPipeline(dev, desc);
+    }
+  }
 
   const auto slots = std::uint32_t(shadowMaps.size());
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
@@ -107,6 +120,7 @@ EnvironmentRenderer::~EnvironmentRenderer() {
   vkDestroyBufferView(ctx_.device(), vertexTexels_, nullptr);
   for (auto& byCulling : pipelines_)
     for (VkPipeline p : byCulling) vkDestroyPipeline(ctx_.device(), p, nullptr);
+  for (VkPipeline p : reliefPipelines_) vkDestroyPipeline(ctx_.device(), p, nullptr);
   scenery_.destroy();
 }
 
@@ -121,10 +135,10 @@ void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrame
   for (const Chunk& c : chunks_) {
     if (cull && !sphereIntersectsFrustum(frustum, c.bound.center, c.bound.radius)) continue;
     if (!draws.empty() && draws.back().shadowed == c.shadowed && draws.back().twoSided == c.twoSided &&
-        draws.back().firstIndex + draws.back().indexCount == c.firstIndex)
+        draws.back().relief == c.relief && draws.back().firstIndex + draws.back().indexCount == c.firstIndex)
       draws.back().indexCount += c.indexCount;
     else
-      draws.push_back({c.firstIndex, c.indexCount, c.shadowed, c.twoSided});
+      draws.push_back({c.firstIndex, c.indexCount, c.shadowed, c.twoSided, c.relief});
   }
   const glm::mat4 inverseViewProj = glm::inverse(frame.viewProj);
   // Each band's colour is the sky's at the elevation of the ray through its middle row.
@@ -172,12 +186,13 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
     return at((c.x - boundsMin_.x) / extent.x) * kChunkGrid + at((c.z - boundsMin_.z) / extent.z);
   };
   constexpr std::uint32_t kCells = kChunkGrid * kChunkGrid;
-  // The cells of each pipeline: shadowed one-sided, shadowed two-sided, then the unshadowed.
-  std::vector<std::vector<std::size_t>> runs(4 * kCells);
+  // The cells of each pipeline: shadowed one-sided, two-sided, relief, then the unshadowed three.
+  std::vector<std::vector<std::size_t>> runs(6 * kCells);
   for (std::size_t t = 0; t < triangleCount; ++t)
-    runs[((receives[t] ? 0 : 2) + (twoSided_[t] ? 1 : 0)) * kCells + cell(t)].push_back(t);
-  std::vector<bool> twoSided;
+    runs[((receives[t] ? 0 : 3) + (relief_[t] ? 2 : twoSided_[t] ? 1 : 0)) * kCells + cell(t)].push_back(t);
+  std::vector<bool> twoSided, relief;
   twoSided.reserve(triangleCount);
+  relief.reserve(triangleCount);
   std::vector<std::uint32_t> ordered;
   ordered.reserve(triangles_.size());
   chunks_.clear();
@@ -185,11 +200,13 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
     if (runs[r].empty()) continue;
     Chunk c;
     c.firstIndex = std::uint32_t(ordered.size());
-    c.shadowed = r < 2 * kCells;
-    c.twoSided = r / kCells % 2 == 1;
+    c.shadowed = r < 3 * kCells;
+    c.twoSided = r / kCells % 3 == 1;
+    c.relief = r / kCells % 3 == 2;
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (std::size_t t : runs[r]) {
       twoSided.push_back(c.twoSided);
+      relief.push_back(c.relief);
       for (int k = 0; k < 3; ++k) {
         ordered.push_back(triangles_[3 * t + k]);
         lo = glm::min(lo, vertex(t, k));
@@ -202,6 +219,7 @@ void EnvironmentRenderer::uploadChunks(const std::vector<bool>& receives) {
   }
   triangles_ = ordered;
   twoSided_ = std::move(twoSided);
+  relief_ = std::move(relief);
   if (ordered.empty()) ordered.resize(1);
   indices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, ordered, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
 }
@@ -220,7 +238,7 @@ void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) 
   VkPipeline bound = VK_NULL_HANDLE;
   for (const Draw& d : draws_[slot]) {
     // Out of every shadow's reach: the pipeline without the lookup.
-    const VkPipeline p = pipelines_[d.shadowed][d.twoSided];
+    const VkPipeline p = d.relief ? reliefPipelines_[d.shadowed] : pipelines_[d.shadowed][d.twoSided];
     if (p != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
     vkCmdDrawIndexed(cb, d.indexCount, 1, d.firstIndex, 0, 0);
   }

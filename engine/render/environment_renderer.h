@@ -6,7 +6,9 @@
 // grid over the ground) and only the chunks in the camera's view are drawn: a stadium's stands
 // surround the camera, and lavapipe's one-threaded vertex stage shades and clips every triangle
 // it is given. One-sided materials (glTF's default) are drawn with their back faces culled (a
-// stand's treads seen from below are never rasterized: docs/PERFORMANCE.md). Per frame in flight:
+// stand's treads seen from below are never rasterized: docs/PERFORMANCE.md). Relief steps
+// (Material::reliefRise, the procedural stands) have pipelines of their own: the triangles are
+// slopes, and the fragment shader shows the tread or riser under each pixel. Per frame in flight:
 // the frame constants and the chunks drawn.
 #pragma once
 
@@ -69,17 +71,18 @@ class EnvironmentRenderer {
   std::vector<glm::vec3> positions_;    // world space, for splitShadowReceivers
   std::vector<std::uint32_t> triangles_;  // LOD 0 indices as uploaded
   std::vector<bool> twoSided_;            // per triangle of triangles_: its material is double-sided
+  std::vector<bool> relief_;              // per triangle of triangles_: relief steps (one-sided)
   // A run of uploaded indices: one chunk's triangles drawn by one pipeline (those that look up the
   // shadow map or do not, two-sided or not).
   struct Chunk {
     std::uint32_t firstIndex = 0, indexCount = 0;
-    bool shadowed = true, twoSided = false;
+    bool shadowed = true, twoSided = false, relief = false;
     BoundingSphere bound;  // around its triangles
   };
   std::vector<Chunk> chunks_;  // in upload order: the shadowed ones first
   struct Draw {
     std::uint32_t firstIndex, indexCount;
-    bool shadowed, twoSided;
+    bool shadowed, twoSided, relief;
   };
   std::vector<std::vector<Draw>> draws_;  // per slot: neighbouring chunks in view, merged
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
@@ -88,6 +91,7 @@ class EnvironmentRenderer {
   std::vector<gpu::Buffer> frames_;
   gpu::PipelineSet scenery_;  // its layouts; the pipelines are these, all with its layout:
   VkPipeline pipelines_[2][2] = {};  // [shadowed: looks up the shadow map][two-sided: no culling]
+  VkPipeline reliefPipelines_[2] = {};  // [shadowed]: relief steps (one-sided), if there are any
   struct SkyBand {
     VkClearRect rect;
     VkClearColorValue color;

@@ -146,6 +146,10 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.ambientColor = glm::vec4(l.ambient, 0.0f);
   f.skyColor = glm::vec4(l.sky, 0.0f);
   f.shadow = glm::vec4(settings.shadow.strength, shadow_.depthBias, shadow_.normalOffset, 0.0f);
+  // As vantage/shadow.glsl's shadowCoord (the sun's projection is orthographic): the relief steps
+  // find their hits' coordinates from it.
+  const glm::vec4 c = shadow_.viewProj * glm::vec4(camera.position, 1.0f);
+  f.shadowCamera = glm::vec4(0.5f * glm::vec2(c) + 0.5f, c.z - shadow_.depthBias, 0.0f);
   environment_->update(slot, f, camera, viewport, l, frame.cullScenery);
 }
 

@@ -24,10 +24,11 @@ glm::vec4 targetColor(VkFormat colorFormat, const glm::vec4& linear) {
   return glm::vec4(glm::convertLinearToSRGB(glm::clamp(glm::vec3(linear), 0.0f, 1.0f)), linear.a);
 }
 
-FragmentConstants::FragmentConstants(VkFormat colorFormat, bool withTextures, bool withShadows)
+FragmentConstants::FragmentConstants(VkFormat colorFormat, bool withTextures, bool withShadows, bool withRelief)
     : encodeSrgb(shadersEncodeSrgb(colorFormat) ? VK_TRUE : VK_FALSE),
       textured(withTextures ? VK_TRUE : VK_FALSE),
-      shadowed(withShadows ? VK_TRUE : VK_FALSE) {}
+      shadowed(withShadows ? VK_TRUE : VK_FALSE),
+      relief(withRelief ? VK_TRUE : VK_FALSE) {}
 
 void beginRendering(VkCommandBuffer cb, VkImage color, VkImageView colorView, VkFormat colorFormat,
                     VkImage depth, VkImageView depthView, VkExtent2D extent,

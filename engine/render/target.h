@@ -28,18 +28,21 @@ bool shadersEncodeSrgb(VkFormat colorFormat);
 glm::vec4 targetColor(VkFormat colorFormat, const glm::vec4& linear);
 
 // The fragment shaders' specialization constants: id 0 kEncodeSrgb (vantage/srgb.glsl, every
-// colour pass), id 1 kTextured (mesh.frag), id 2 kShadowed (environment.frag). info() points into
-// the object.
+// colour pass), id 1 kTextured (mesh.frag), id 2 kShadowed (environment.frag), id 3 kRelief
+// (environment.vert and .frag: the scenery's relief steps). info() points into the object.
 struct FragmentConstants {
   VkBool32 encodeSrgb = VK_FALSE;
   VkBool32 textured = VK_TRUE;
   VkBool32 shadowed = VK_TRUE;
-  VkSpecializationMapEntry entries[3] = {{0, 0, sizeof(VkBool32)},
+  VkBool32 relief = VK_FALSE;  // the scenery's relief steps (environment.vert/.frag, both stages)
+  VkSpecializationMapEntry entries[4] = {{0, 0, sizeof(VkBool32)},
                                          {1, sizeof(VkBool32), sizeof(VkBool32)},
-                                         {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}};
-  VkSpecializationInfo spec{3, entries, 3 * sizeof(VkBool32), &encodeSrgb};
+                                         {2, 2 * sizeof(VkBool32), sizeof(VkBool32)},
+                                         {3, 3 * sizeof(VkBool32), sizeof(VkBool32)}};
+  VkSpecializationInfo spec{4, entries, 4 * sizeof(VkBool32), &encodeSrgb};
 
-  explicit FragmentConstants(VkFormat colorFormat, bool withTextures = true, bool withShadows = true);
+  explicit FragmentConstants(VkFormat colorFormat, bool withTextures = true, bool withShadows = true,
+                             bool withRelief = false);
   FragmentConstants(const FragmentConstants&) = delete;
   FragmentConstants& operator=(const FragmentConstants&) = delete;
   const VkSpecializationInfo* info() const { return &spec; }

@@ -270,10 +270,13 @@ struct EnvironmentFrameGpu {
   vec4 ambientColor;
   vec4 skyColor;         // hemisphere ambient from above
   vec4 shadow;           // as CrowdFrameGpu
+  vec4 shadowCamera;     // xyz the camera's shadow-map coordinate, depth bias included (relief)
 };
-VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 224);
+VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 240);
 
-// One world-space vertex of the static scenery (vertex pulling).
+// One world-space vertex of the static scenery (vertex pulling). Relief steps
+// (Material::reliefRise): position.w the row coordinate, normal.w how fast it grows along the
+// normal (rows a metre), color.w rows a metre upward (1 / the risers' height).
 struct EnvironmentVertexGpu {
   vec4 position;  // xyz
   vec4 normal;    // xyz
