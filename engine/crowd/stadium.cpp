@@ -138,7 +138,8 @@ Character buildStadium(const StadiumOptions& o) {
 
 Character buildStadiumRelief(const StadiumOptions& o) {
   Character c = emptyStands("(procedural stadium, relief)");
-  Material steps = c.materials[0];
+  constexpr std::uint32_t kConcrete = 0, kSteps = 1;  // materials: a flat surface, the relief
+  Material steps = c.materials[kConcrete];
   steps.reliefRise = o.rowRise;
   c.materials.push_back(steps);
   // A ring of quads between the ovals at row offsets s0 and s1 (metres out from the first row's
@@ -154,7 +155,7 @@ Character buildStadiumRelief(const StadiumOptions& o) {
         const float rx = o.innerRadiusX + off, rz = o.innerRadiusZ + off;
         Vertex v;
         v.position = onOval(rx, rz, a, off == s0 ? y0 : y1);
-        if (material == 1) {
+        if (material == kSteps) {
           // The oval's outward normal; the row offset grows along it by 1 / (its cosine with
           // the direction both radii grow in, (sin a, cos a)) metres a metre.
           const glm::vec2 n = glm::normalize(glm::vec2(std::sin(a) / rx, std::cos(a) / rz));
@@ -180,9 +181,9 @@ Character buildStadiumRelief(const StadiumOptions& o) {
   const std::uint32_t last = o.rows - 1;
   for (std::uint32_t r = 0; r < last; r += kRowsPerSlope) {
     const std::uint32_t e = std::min(last, r + kRowsPerSlope);
-    ring(1, float(r) * o.rowDepth, float(r) * o.rowRise, float(e) * o.rowDepth, float(e) * o.rowRise);
+    ring(kSteps, float(r) * o.rowDepth, float(r) * o.rowRise, float(e) * o.rowDepth, float(e) * o.rowRise);
   }
-  ring(0, float(last) * o.rowDepth, float(last) * o.rowRise, float(o.rows) * o.rowDepth, float(last) * o.rowRise);
+  ring(kConcrete, float(last) * o.rowDepth, float(last) * o.rowRise, float(o.rows) * o.rowDepth, float(last) * o.rowRise);
   addPitch(c, o.innerRadiusX, o.innerRadiusZ);
   return c;
 }
