@@ -38,7 +38,10 @@ void main() {
   const float along = tread ? dy : du;
   const float t = along != 0.0 ? clamp((tread ? k - u : k + 1.0 - u) / along, 0.0, 4.0) : 0.0;
   const bool showTread = kRelief && tread;
-  const vec3 coord = kRelief ? inShadowCoord + (tread ? inTreadShift : vec3(0.0)) + t * inShadowRay : inShadowCoord;
+  // One expression: computed into a variable first and then selected, the same sum gave other
+  // shadows on lavapipe (Mesa 22.3.6; thinner lit treads; docs/PERFORMANCE.md, ninth session).
+  const vec3 coord =
+      kRelief ? inShadowCoord + (tread ? inTreadShift : vec3(0.0)) + t * inShadowRay : inShadowCoord;
   const vec3 sunlit = showTread ? inTreadSunlit : inSunlit, shadowed = showTread ? inTreadShadowed : inShadowed;
   // Out of every shadow's reach: the sunlit colour, the shadow inputs unread.
   const vec3 color = kShadowed ? mix(shadowed, sunlit, sunVisibility(shadowMap, coord, frame.shadow)) : sunlit;

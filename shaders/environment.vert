@@ -54,8 +54,8 @@ void main() {
   // The row coordinate grows along the oval's outward normal (-n: a riser faces the pitch).
   outRelief = kRelief ? vec3(v.position.w, -n.xz * v.normal.w) : vec3(0.0);
   outRowsPerMetre = kRelief ? v.color.w : 0.0;
-  outTreadShift = kRelief ? shadowCoord(p, vec3(0.0, 1.0, 0.0), frame.lightViewProj, frame.shadow) - outShadowCoord
-                          : vec3(0.0);
+  const vec3 treadCoord = shadowCoord(p, vec3(0.0, 1.0, 0.0), frame.lightViewProj, frame.shadow);
+  outTreadShift = kRelief ? treadCoord - outShadowCoord : vec3(0.0);
   outShadowRay = kRelief ? shadowCoord(p, vec3(0.0), frame.lightViewProj, frame.shadow) - frame.shadowCamera.xyz
                          : vec3(0.0);
   gl_Position = frame.viewProj * vec4(p, 1.0);

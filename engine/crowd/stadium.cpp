@@ -181,9 +181,11 @@ Character buildStadiumRelief(const StadiumOptions& o) {
   const std::uint32_t last = o.rows - 1;
   for (std::uint32_t r = 0; r < last; r += kRowsPerSlope) {
     const std::uint32_t e = std::min(last, r + kRowsPerSlope);
-    ring(kSteps, float(r) * o.rowDepth, float(r) * o.rowRise, float(e) * o.rowDepth, float(e) * o.rowRise);
+    ring(kSteps, float(r) * o.rowDepth, float(r) * o.rowRise, float(e) * o.rowDepth,
+         float(e) * o.rowRise);
   }
-  ring(kConcrete, float(last) * o.rowDepth, float(last) * o.rowRise, float(o.rows) * o.rowDepth, float(last) * o.rowRise);
+  ring(kConcrete, float(last) * o.rowDepth, float(last) * o.rowRise, float(o.rows) * o.rowDepth,
+       float(last) * o.rowRise);
   addPitch(c, o.innerRadiusX, o.innerRadiusZ);
   return c;
 }

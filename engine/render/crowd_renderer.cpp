@@ -400,8 +400,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
-  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs}, {5, kSsbo, kCs},
-                      {6, kSsbo, kCs}},
+  compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
+                      {5, kSsbo, kCs}, {6, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
@@ -796,8 +796,8 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &impostorInfo_, &impostorRows_, &impostorTiles_,
-                          &impostorQuads_, &quadIndices_})
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &impostorInfo_,
+                          &impostorRows_, &impostorTiles_, &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;
   for (const auto* list : {&frames_, &naivePalettes_, &naiveDrawLists_})

@@ -2,8 +2,9 @@
 // the frustum test, a list of the visible), map (one thread per visible character, dispatched
 // indirectly: LOD, path mapping, the impostors' pose and quad, compaction into per-(archetype,
 // LOD) draw lists, per-archetype lists of the point sprites that cast a shadow, and a list of the
-// characters with a mesh), finalize (compacts non-empty draw records, sizes the blend dispatch), stencil + blend + hierarchy + palette (one thread per
-// character with a mesh, dispatched indirectly), then one vkCmdDrawIndexedIndirectCount over the
+// characters with a mesh), finalize (compacts non-empty draw records, sizes the blend dispatch),
+// stencil + blend + hierarchy + palette (one thread per character with a mesh, dispatched
+// indirectly), then one vkCmdDrawIndexedIndirectCount over the
 // non-empty (archetype, LOD) records with vertex-shader skinning. Each pass runs over only the
 // characters that need its work: lavapipe executes every statement for every 8 invocations,
 // whichever branch their lanes take. CPU reference: crowd/reference.h and viewspace/evaluator.h.
@@ -201,8 +202,8 @@ class CrowdRenderer {
       vertices_, indices_, instances_;
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
-      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_, impostorInfo_, impostorRows_,
-      impostorTiles_, impostorQuads_;
+      blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_,
+      impostorInfo_, impostorRows_, impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
   VkSampler atlasSampler_ = VK_NULL_HANDLE;

@@ -43,8 +43,10 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
       for (std::uint32_t v = p.firstVertex; v < p.firstVertex + p.vertexCount; ++v) {
         // Relief steps carry their row coordinate, its gradient and the rows a metre upward.
         const glm::vec2 uv = scenery->vertices[v].uv;
-        verts[v] = {glm::vec4(rest[v].position, relief ? uv.x : 1.0f), glm::vec4(rest[v].normal, relief ? uv.y : 0.0f),
-                    glm::vec4(glm::vec3(m.baseColorFactor), relief ? 1.0f / m.reliefRise : m.baseColorFactor.a)};
+        verts[v] = {glm::vec4(rest[v].position, relief ? uv.x : 1.0f),
+                    glm::vec4(rest[v].normal, relief ? uv.y : 0.0f),
+                    glm::vec4(glm::vec3(m.baseColorFactor), relief ? 1.0f / m.reliefRise
+                                                                   : m.baseColorFactor.a)};
         boundsMin_ = glm::min(boundsMin_, rest[v].position);
         boundsMax_ = glm::max(boundsMax_, rest[v].position);
       }
@@ -84,10 +86,12 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
       pipelines_[shadowed][twoSided] = gpu::createGraphicsPipeline(dev, desc);
     }
   if (std::find(relief_.begin(), relief_.end(), true) != relief_.end()) {
-    const FragmentConstants relief(colorFormat, true, true, true), reliefUnshadowed(colorFormat, true, false, true);
+    const FragmentConstants relief(colorFormat, true, true, true),
+        reliefUnshadowed(colorFormat, true, false, true);
     desc.cullMode = VK_CULL_MODE_BACK_BIT;
     for (const bool shadowed : {false, true}) {
-      desc.vertexSpecialization = desc.fragmentSpecialization = shadowed ? relief.info() : reliefUnshadowed.info();
+      const VkSpecializationInfo* constants = shadowed ? relief.info() : reliefUnshadowed.info();
+      desc.vertexSpecialization = desc.fragmentSpecialization = constants;
       reliefPipelines_[shadowed] = gpu::createGraphicsPipeline(dev, desc);
     }
   }
