@@ -1,8 +1,8 @@
 // A crowd scene's frame (render/scene_renderer.h): the sun's shadow falls where the light
 // projects the character onto the scenery and nowhere else; one-sided scenery is culled from
 // behind; a UNORM target (the shaders encode sRGB) shows the frame an _SRGB target does; scenery
-// out of view is skipped and the frame is the same; the shadow map's halves, redrawn in turn, add
-// up to the whole map; the sky paints every pixel, so the target needs no clear; frames in flight
+// out of view is skipped and the frame is the same; the shadow map, redrawn every other frame,
+// holds the casters of the frame that drew it; the sky paints every pixel, so the target needs no clear; frames in flight
 // through the shadow pass, crowd, scenery and sky have no hazards (synchronization validation).
 #include <cmath>
 
@@ -234,7 +234,7 @@ TEST_F(SceneRender, ReliefStandsShowWhatTheStepsShow) {
   auto settled = [&](const Character& stands, const GlobalCamera& camera) {
     render::SceneRenderer renderer(*ctx_, scene.crowd, &stands, render::kOffscreenColorFormat,
                                    render::kDepthFormat, 1, view.options);
-    renderScene(*ctx_, renderer, camera);  // both halves of the shadow map: two frames
+    renderScene(*ctx_, renderer, camera);  // by the second frame the map holds this camera's casters
     return renderScene(*ctx_, renderer, camera);
   };
   GlobalCamera above = view.camera;  // the rows from above, the treads in view
@@ -262,8 +262,8 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
   const Scene& scene = view.scene;
   render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                  render::kDepthFormat, 1, view.options);
-  // The second of two frames from `camera`: each frame redraws half of the shadow map, so after
-  // two both halves hold this camera's casters, whatever the renderer drew before.
+  // The second of two frames from `camera`: the shadow map is redrawn every other frame, so by
+  // the second it holds this camera's casters, whatever the renderer drew before.
   auto settled = [&](const GlobalCamera& camera, const render::SceneFrameSettings& settings) {
     renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, settings);
     return renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, settings);
@@ -304,7 +304,7 @@ TEST_F(SceneRender, FarCharactersAsPointSpritesLookAsQuadsDoEvenAtTheEdges) {
     options.crowd.pointSpritePixels = i == 0 ? 0.0f : render::CrowdRenderOptions{}.pointSpritePixels;
     render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                    render::kDepthFormat, 1, options);
-    renderScene(*ctx_, renderer, camera);  // both halves of the shadow map hold this frame's casters
+    renderScene(*ctx_, renderer, camera);  // the next frame's shadow map holds this camera's casters
     frames[i] = renderScene(*ctx_, renderer, camera);
     pointRecords[i] = renderer.crowd().readBack().counters.drawCount.z;
   }
@@ -331,10 +331,12 @@ TEST_F(SceneRender, FarCharactersAsPointSpritesLookAsQuadsDoEvenAtTheEdges) {
   EXPECT_LT(double(edges) / (6.0 * kSize.height), 0.01);
 }
 
-TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
-  // Each frame redraws one half of the shadow map with the characters its camera sees. Renderers
-  // that first look at the sky (no characters: no casters), then twice at a stand, show the
-  // frame a new renderer shows at once (it draws the whole map in its first frame).
+TEST_F(SceneRender, ShadowMapIsRedrawnEveryOtherFrameWithItsCasters) {
+  // The map is redrawn whole every other frame, with the characters that frame's camera sees; the
+  // frame between shows the casters of the one before. A renderer whose first frame looks at the
+  // sky (no characters: no casters) shows its second, at a stand, without the crowd's shadows; its
+  // third, redrawing the map, as a new renderer's first frame there; its fourth, which records no
+  // shadow pass, the same.
   const StandView view;
   const Scene& scene = view.scene;
   GlobalCamera sky = view.camera;
@@ -344,16 +346,12 @@ TEST_F(SceneRender, ShadowMapHalvesRedrawnInTurnAddUpToTheWholeMap) {
                                                    render::kOffscreenColorFormat, render::kDepthFormat,
                                                    1, view.options);
   };
-  const auto whole = renderScene(*ctx_, *renderer(), view.camera);
-  std::vector<std::uint8_t> firstHalf[2];
-  for (int skyFrames = 1; skyFrames <= 2; ++skyFrames) {  // either half redrawn first
-    const auto turns = renderer();
-    for (int k = 0; k < skyFrames; ++k) renderScene(*ctx_, *turns, sky);
-    firstHalf[skyFrames - 1] = renderScene(*ctx_, *turns, view.camera);
-    EXPECT_TRUE(renderScene(*ctx_, *turns, view.camera) == whole) << skyFrames << " sky frames";
-  }
-  // After one frame at the stand, one half still held no casters: shadows were missing there.
-  EXPECT_TRUE(firstHalf[0] != whole || firstHalf[1] != whole);
+  const auto fresh = renderScene(*ctx_, *renderer(), view.camera);
+  const auto turns = renderer();
+  renderScene(*ctx_, *turns, sky);
+  EXPECT_TRUE(renderScene(*ctx_, *turns, view.camera) != fresh) << "the sky frame's map held casters";
+  EXPECT_TRUE(renderScene(*ctx_, *turns, view.camera) == fresh) << "the third frame did not redraw the map";
+  EXPECT_TRUE(renderScene(*ctx_, *turns, view.camera) == fresh) << "the fourth frame lost the third's casters";
 }
 
 // The sky's bands cover the frame: a colour target begun without a clear (what targetClear asks

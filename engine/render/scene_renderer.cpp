@@ -67,7 +67,7 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   if (!l.shadows) casters.clear();
   environment_->splitShadowReceivers(casters, shadow_.viewProj, 8.0f / float(size));
   drawShadows_.assign(framesInFlight, false);
-  shadowParts_.resize(framesInFlight);
+  shadowPass_.assign(framesInFlight, true);
   layers_.resize(framesInFlight);
 }
 
@@ -115,17 +115,13 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
                            const SceneFrameSettings& frame) {
   drawShadows_[slot] = options_.lighting.shadows && frame.shadows;
   layers_[slot] = frame.layers;
-  // The half of the map this frame redraws, left and right in turn; the whole map when it holds
-  // no casters yet, or (cleared) when this frame draws none.
-  const VkExtent2D map = shadowMap_.extent();
-  VkRect2D& part = shadowParts_[slot];
-  part = {{0, 0}, map};
-  if (drawShadows_[slot] && shadowMapDrawn_) {
-    const std::uint32_t left = map.width / 2;
-    part = shadowTurn_++ % 2 ? VkRect2D{{std::int32_t(left), 0}, {map.width - left, map.height}}
-                             : VkRect2D{{0, 0}, {left, map.height}};
-  }
-  shadowMapDrawn_ = drawShadows_[slot];
+  // The map is redrawn every other frame: the frame between samples the casters of the one
+  // before (they moved by one frame) and records no shadow pass, sparing lavapipe the pass's
+  // setup of every caster and the barriers around it, which wait for all earlier work
+  // (docs/PERFORMANCE.md, tenth session). A frame without shadows clears the map (a 1x1 one
+  // without the sun's shadows), and the next frame with them redraws it.
+  shadowPass_[slot] = !(drawShadows_[slot] && shadowMapDrawn_);
+  shadowMapDrawn_ = drawShadows_[slot] && shadowPass_[slot];
   CrowdFrameSettings settings;
   settings.lod = options_.lod;
   settings.lighting = options_.lighting;
@@ -155,15 +151,14 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {
   crowd_->recordCompute(cb, slot);
-  // The shadow pass. The map was last sampled by the previous frame's colour pass: those reads
-  // finish before this frame clears and redraws its part. Redrawing half, the other half's depths
-  // are kept (the layout changes from the sampled one); redrawing the whole map, UNDEFINED
-  // discards it.
+  // Without a shadow pass the colour pass samples the map as the last one left it (its barrier
+  // made the writes visible to later fragment shaders; the layout stays the sampled one).
+  if (!shadowPass_[slot]) return;
+  // The shadow pass. The map was last sampled by earlier frames' colour passes: those reads
+  // finish before this frame clears and redraws it (UNDEFINED: its old depths are discarded).
   const gpu::Image& map = shadowMap_;
-  const VkRect2D& part = shadowParts_[slot];
-  const bool whole = part.extent.width == map.extent().width;
-  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                    whole ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+  const VkRect2D whole{{0, 0}, map.extent()};
+  gpu::imageBarrier(cb, map.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
@@ -175,14 +170,14 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = part;  // the clear and the draws stay inside it
+  ri.renderArea = whole;
   ri.layerCount = 1;
   ri.pDepthAttachment = &depth;
   vkCmdBeginRendering(cb, &ri);
   if (drawShadows_[slot] && crowd_->shadows()) {
     const VkViewport viewport{0.0f, 0.0f, float(map.extent().width), float(map.extent().height), 0.0f, 1.0f};
     vkCmdSetViewport(cb, 0, 1, &viewport);
-    vkCmdSetScissor(cb, 0, 1, &part);
+    vkCmdSetScissor(cb, 0, 1, &whole);
     crowd_->recordShadow(cb, slot, layers_[slot].shadowCasters);
   }
   vkCmdEndRendering(cb);

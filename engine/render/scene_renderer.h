@@ -1,12 +1,12 @@
 // A crowd scene's frame, as an application embeds it: the GPU crowd (render/crowd_renderer.h),
 // the static scenery it stands on with a sky (render/environment_renderer.h), and the sun's
 // shadow map, into which the crowd is drawn from the light with the same skinned poses as the
-// colour pass. One map serves every frame in flight; each frame redraws one half of it, in turn
-// (the other half keeps the previous frame's casters: their shadows are at most one frame old),
-// so the shadow pass rasterizes half of the casters' triangles. Per frame:
+// colour pass. One map serves every frame in flight, redrawn whole every other frame (the frame
+// between samples the previous one's: shadows are at most one frame old), so half the frames
+// skip the shadow pass and its barriers. Per frame:
 //
 //   update(slot, camera, extent)      constants (CPU)
-//   recordBeforeRendering(cb, slot)   crowd compute passes, then the shadow pass
+//   recordBeforeRendering(cb, slot)   crowd compute passes, then the shadow pass (every other frame)
 //   <begin dynamic rendering: colour + depth, formats given at construction>
 //   recordDraw(cb, slot)              sky (cleared), crowd, scenery (front to back: depth
 //                                     rejects the scenery the crowd covers)
@@ -97,11 +97,10 @@ class SceneRenderer {
   gpu::Image shadowMap_;  // 1x1 without shadows
   // What the shadow pass's sets hold where the colour pass's hold the map (CrowdRenderOptions).
   gpu::Image shadowPassImage_;
-  // Per slot: the part of the map its frame redraws, VkRect2D in texels (the whole map, cleared,
-  // when it holds no casters yet or the frame draws no shadows).
-  std::vector<VkRect2D> shadowParts_;
-  bool shadowMapDrawn_ = false;  // both halves hold casters
-  std::uint64_t shadowTurn_ = 0;  // which half the next frame redraws
+  // Per slot: its frame records the shadow pass (the map is cleared, and redrawn with casters
+  // unless the frame draws no shadows).
+  std::vector<bool> shadowPass_;
+  bool shadowMapDrawn_ = false;  // the last frame redrew the map with casters: the next skips it
   VkSampler shadowSampler_ = VK_NULL_HANDLE;
   std::unique_ptr<CrowdRenderer> crowd_;
   std::unique_ptr<EnvironmentRenderer> environment_;
