@@ -2,8 +2,9 @@
 // projects the character onto the scenery and nowhere else; one-sided scenery is culled from
 // behind; a UNORM target (the shaders encode sRGB) shows the frame an _SRGB target does; scenery
 // out of view is skipped and the frame is the same; the shadow map, redrawn every other frame,
-// holds the casters of the frame that drew it; the sky paints every pixel, so the target needs no clear; frames in flight
-// through the shadow pass, crowd, scenery and sky have no hazards (synchronization validation).
+// holds the casters of the frame that drew it; the sky paints every pixel, so the target needs no
+// clear; frames in flight through the shadow pass, crowd, scenery and sky have no hazards
+// (synchronization validation).
 #include <cmath>
 
 #include <gtest/gtest.h>
