@@ -8,6 +8,7 @@
 #include "vantage/gpu_types.h"
 
 layout(std140, set = 0, binding = 0) uniform Frame { EnvironmentFrameGpu frame; };
+// EnvironmentVertexGpu as texels (position, normal, colour): gpu::createTexelView says why.
 layout(set = 0, binding = 1) uniform samplerBuffer vertexTexels;
 layout(constant_id = 3) const bool kRelief = false;
 
@@ -15,6 +16,9 @@ layout(constant_id = 3) const bool kRelief = false;
 #include "vantage/srgb.glsl"
 
 layout(location = 0) out vec3 outShadowCoord;  // relief: a riser's at this point
+// The vertex's colour in full sun and in full shadow, sRGB-encoded: the fragment shader blends
+// the two by the shadow map's visibility (exact where it is 0 or 1, the blend of the encoded
+// colours across a soft edge) and writes the result without encoding it per pixel.
 layout(location = 1) out vec3 outSunlit;       // relief: the riser's
 layout(location = 2) out vec3 outShadowed;
 // Relief: the ray from the camera to this point; the row coordinate and its gradient (x, z, rows

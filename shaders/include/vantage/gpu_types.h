@@ -278,9 +278,9 @@ VANTAGE_CHECK_LAYOUT(EnvironmentFrameGpu, 240);
 // (Material::reliefRise): position.w the row coordinate, normal.w how fast it grows along the
 // normal (rows a metre), color.w rows a metre upward (1 / the risers' height).
 struct EnvironmentVertexGpu {
-  vec4 position;  // xyz
-  vec4 normal;    // xyz
-  vec4 color;     // rgb linear base colour
+  vec4 position;  // xyz; w relief steps: the row coordinate (0 at the first front edge, 1 a row)
+  vec4 normal;    // xyz; w relief steps: rows a metre along the normal's opposite (outward)
+  vec4 color;     // rgb linear base colour; w relief steps: rows a metre upward (1 / riser height)
 };
 VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 
