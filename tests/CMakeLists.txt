@@ -62,7 +62,8 @@ foreach(case version render_png validate_ok missing_file empty_file truncated_gl
              joints_out_of_range skin_missing_node node_cycle uri_escape bad_size unknown_option
              unknown_clip pose_json pose_camera_at_lookat pose_barycentric_needs_sphere
              pose_bad_weights pose_bad_viewspace pose_asset_escape render_viewspace bench_smoke bench_layers
-             bench_bad_count bench_more_than_seats scene_frames scene_one_png scene_mp4 scene_bad scene_rigid)
+             bench_bad_count bench_bad_seconds bench_more_than_seats outputs_in_new_folders output_unwritable
+             scene_frames scene_one_png scene_mp4 scene_mp4_ffmpeg_fails scene_bad scene_rigid)
   add_test(NAME cli.${case}
            COMMAND bash ${cli_script} ${case} $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

@@ -383,6 +383,31 @@ TEST_F(SceneRender, TheSkyPaintsEveryPixelSoTheTargetNeedsNoClear) {
   EXPECT_EQ(frame({}, std::nullopt), cleared);
 }
 
+// The sky's gradient follows the direction of each row's ray, whatever the depth range: a
+// renderer embedded in another engine may be handed any near and far planes (a scene file's are
+// held to 1e6 : 1), and unprojecting the far plane through a 1e30 : 1 projection gave NaN
+// colours (black bands).
+TEST_F(SceneRender, TheSkyDoesNotDependOnTheDepthRange) {
+  StandView v;
+  render::SceneRenderer renderer(*ctx_, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, v.options);
+  render::SceneFrameSettings skyOnly;
+  skyOnly.layers.scenery = false;
+  skyOnly.layers.crowd.meshes = skyOnly.layers.crowd.impostors = false;
+  GlobalCamera camera = v.camera;
+  camera.lookAt = camera.position + glm::vec3(0.0f, 0.3f, -1.0f);  // the horizon low in the frame
+  const auto expected = renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, skyOnly);
+  // The gradient is in the frame: the top row bluer than the bottom one.
+  const std::size_t bottom = 4 * std::size_t(kSize.height - 1) * kSize.width;
+  EXPECT_GT(int(expected[2]) - int(expected[0]), int(expected[bottom + 2]) - int(expected[bottom]));
+  for (const auto& [nearPlane, farPlane] : {std::pair{1e-3f, 1e3f}, std::pair{0.5f, 1e30f}, std::pair{1e-30f, 400.0f}}) {
+    camera.nearPlane = nearPlane;
+    camera.farPlane = farPlane;
+    EXPECT_TRUE(renderScene(*ctx_, renderer, camera, render::kOffscreenColorFormat, skyOnly) == expected)
+        << "near " << nearPlane << ", far " << farPlane;
+  }
+}
+
 class SceneRenderSync : public test::GpuTest,
                         public ::testing::WithParamInterface<render::CrowdSkinning> {
  protected:

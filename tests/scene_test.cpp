@@ -115,6 +115,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"TooManyCharacters", "\"characters\": 10000", "\"characters\": 9000000", "crowd.characters"},
         BadScene{"DuplicateName", "\"name\": \"red\"", "\"name\": \"blue\"", "used twice"},
         BadScene{"NearAfterFar", "\"near\": 0.5", "\"near\": 500", "near < far"},
+        BadScene{"NearPlaneTooClose", "\"near\": 0.5", "\"near\": 1e-30", "far <= 1e6 * near"},
+        BadScene{"FarPlaneTooFar", "\"far\": 400", "\"far\": 1e30", "far <= 1e6 * near"},
         BadScene{"MoreCharactersThanSeats", "\"characters\": 10000", "\"characters\": 200000", "seats"},
         BadScene{"StadiumNoRayHits", "\"rows\": 40", "\"rows\": 40, \"file\": \"humanoid_blue.glb\"",
                  "no seat ray hits the stadium"},

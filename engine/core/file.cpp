@@ -23,6 +23,25 @@ Result<std::vector<std::uint8_t>> readFile(const std::string& path) {
   return bytes;
 }
 
+Status makeParentFolder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) return Ok{};
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Error{path + ": cannot create its folder (" + ec.message() + ")"};
+  return Ok{};
+}
+
+Status writeTextFile(const std::string& path, const std::string& text) {
+  VANTAGE_RETURN_IF_ERROR(makeParentFolder(path));
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return Error{path + ": cannot open for writing"};
+  out << text;
+  out.close();
+  if (!out) return Error{path + ": write failed"};
+  return Ok{};
+}
+
 Result<std::string> resolveWithin(const std::string& root, const std::string& fromDir,
                                   const std::string& relative) {
   if (relative.empty()) return Error{"empty path"};

@@ -15,6 +15,14 @@ inline constexpr std::uint64_t kMaxFileBytes = 1ull << 30;
 // Reads a whole file. Errors: "PATH: no such file", "PATH: is a directory", "PATH: too large".
 Result<std::vector<std::uint8_t>> readFile(const std::string& path);
 
+// Creates the folder that will hold `path` (as `mkdir -p` does), so that an output named in a
+// folder not made yet is written, and one that cannot be is reported before the work that
+// produces it. Error: "PATH: cannot create its folder (REASON)".
+Status makeParentFolder(const std::string& path);
+
+// Writes `text` to `path`, its folder made first. Errors name the file.
+Status writeTextFile(const std::string& path, const std::string& text);
+
 // Resolves `relative` (a URI path from an asset, already percent-decoded) against `baseDir` and
 // returns the resulting path only if it stays inside `baseDir` after normalisation and symlink
 // resolution. Absolute paths, "..", and links leading outside are errors.

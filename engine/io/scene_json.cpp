@@ -17,6 +17,7 @@ using json::element;
 using json::member;
 
 constexpr std::uint32_t kMaxCharacters = 500000;
+constexpr float kMaxDepthRange = 1e6f;  // far / near
 
 Result<std::vector<Archetype>> parseArchetypes(const Json& doc, const std::string& folder,
                                                const std::string& root,
@@ -177,8 +178,11 @@ Status parseCamera(const Json& doc, Scene& scene) {
     VANTAGE_TRY(v, json::toFloat(c["far"], "camera.far"));
     scene.farPlane = *v;
   }
-  if (!(scene.nearPlane > 0.0f) || !(scene.farPlane > scene.nearPlane))
-    return Error{"camera: needs 0 < near < far"};
+  // A depth range wider than a million to one leaves the depth buffer nothing to tell surfaces
+  // apart with (and a far plane beyond float range breaks the projection).
+  if (!(scene.nearPlane > 0.0f) || !(scene.farPlane > scene.nearPlane) ||
+      !(scene.farPlane <= kMaxDepthRange * scene.nearPlane))
+    return Error{"camera: needs 0 < near < far <= 1e6 * near"};
   if (!c.contains("keys")) return Error{"camera.keys: required"};
   const Json& keys = c["keys"];
   VANTAGE_RETURN_IF_ERROR(json::requireArray(keys, "camera.keys"));

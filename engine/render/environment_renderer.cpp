@@ -144,17 +144,18 @@ void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrame
     else
       draws.push_back({c.firstIndex, c.indexCount, c.shadowed, c.twoSided, c.relief});
   }
-  const glm::mat4 inverseViewProj = glm::inverse(frame.viewProj);
-  // Each band's colour is the sky's at the elevation of the ray through its middle row.
+  // Each band's colour is the sky's at the elevation of the ray through its middle row: in view
+  // space (0, -ndcY tan(fovY / 2), -1) (core/math.h perspectiveVulkan flips y), turned to the
+  // world by the view's rotation — not unprojected, which the depth range would make imprecise.
+  const glm::mat3 viewToWorld = glm::transpose(glm::mat3(camera.view()));
+  const float tanHalfFov = std::tan(0.5f * glm::radians(camera.fovYDegrees));
   std::vector<SkyBand>& bands = sky_[slot];
   bands.clear();
-  const glm::vec3 eye = camera.position;
   for (std::uint32_t i = 0; i < kSkyBands; ++i) {
     const std::uint32_t y0 = extent.height * i / kSkyBands, y1 = extent.height * (i + 1) / kSkyBands;
     if (y1 <= y0) continue;
     const float ndcY = (float(y0 + y1) / float(extent.height)) - 1.0f;  // the band's middle
-    const glm::vec4 far = inverseViewProj * glm::vec4(0.0f, ndcY, 1.0f, 1.0f);
-    const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - eye);
+    const glm::vec3 d = glm::normalize(viewToWorld * glm::vec3(0.0f, -ndcY * tanHalfFov, -1.0f));
     const float up = std::clamp(d.y, 0.0f, 1.0f);
     const glm::vec4 c = targetColor(colorFormat_, glm::vec4(glm::mix(lighting.skyHorizon, lighting.skyZenith,
                                                                      up * (2.0f - up)), 1.0f));

@@ -146,6 +146,23 @@ for p in parts:
 PY
     ;;
   bench_bad_count) expect 2 '' "" -- bench x.json --characters 0 ;;
+  bench_bad_seconds) expect 2 '' "" -- bench x.json -bw -1 ;;
+  outputs_in_new_folders)
+    # Every output's folder is made, as a folder output is.
+    vs=$(dirname "$assets")/viewspaces/sphere_1a.json
+    expect 0 'wrote' "" -- render "$fig" --out "$work/a/b/fig.png" --size 64x64
+    expect 0 '' "" -- bench "$vs" --characters 10 --frames 2 -bw 0 --size 64x64 --no-naive \
+      --json "$work/c/bench.json" --csv "$work/d/bench.csv" --png "$work/e/bench.png"
+    for f in a/b/fig.png c/bench.json d/bench.csv e/bench.png; do [ -s "$work/$f" ] || fail "$f not written"; done ;;
+  output_unwritable)
+    # A folder that cannot be made (under a file) fails before any work, naming the output.
+    expect 1 'cannot create its folder' "$work/x.json" -- bench x.json --json "$fig/x.json" ;;
+  scene_mp4_ffmpeg_fails)
+    # ffmpeg cannot write the output (a folder by that name): an error, not SIGPIPE or a crash.
+    scene=$(dirname "$assets")/mexican_wave/scene.json
+    mkdir -p "$work/dir.mp4"
+    expect 1 'ffmpeg (stopped accepting frames|failed)' "$work/dir.mp4" -- \
+      render "$scene" --frames 12 --size 96x64 --out "$work/dir.mp4" ;;
   bench_more_than_seats)
     scene=$(dirname "$assets")/mexican_wave/scene.json
     expect 1 'crowd\.characters: 100000 characters but the stadium has [0-9]+ seats' "$scene" -- \

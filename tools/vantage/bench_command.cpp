@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <cmath>
 #include <ctime>
-#include <fstream>
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -20,6 +19,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "core/file.h"
 #include "core/log.h"
 #include "crowd/scenes.h"
 #include "gpu/commands.h"
@@ -74,6 +74,7 @@ struct BenchResult {
   double otherSkinningMs = 0;  // median frame with the other skinning mode, same scene
   // --layers: median frame with each part left out ("all": nothing left out), same run.
   std::vector<std::pair<std::string, double>> layerFrameMs;
+  std::string pngError;  // --png could not be written
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -108,14 +109,13 @@ Result<BenchOptions> parseOptions(const Args& args) {
     VANTAGE_TRY(s, parseSize("--size", *v));
     o.size = *s;
   }
-  if (auto v = args.get("-bw")) {
-    VANTAGE_TRY(s, parseFloat("-bw", *v));
-    o.warmupSeconds = std::max(0.0f, *s);
-  }
-  if (auto v = args.get("-br")) {
-    VANTAGE_TRY(s, parseFloat("-br", *v));
-    o.runSeconds = std::max(0.0f, *s);
-  }
+  // Seconds, at most an hour each.
+  for (auto [flag, seconds] : {std::pair{"-bw", &o.warmupSeconds}, std::pair{"-br", &o.runSeconds}})
+    if (auto v = args.get(flag)) {
+      VANTAGE_TRY(s, parseFloat(flag, *v));
+      if (*s < 0.0f || *s > 3600.0f) return Error{std::string(flag) + " '" + *v + "': expected seconds in [0, 3600]"};
+      *seconds = *s;
+    }
   o.json = args.get("--json").value_or("");
   o.csv = args.get("--csv").value_or(args.get("-bf").value_or(""));
   o.png = args.get("--png").value_or("");
@@ -303,8 +303,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     ring.waitAll();
     copyPixels = false;
     auto px = targets[slot.index]->pixels();
-    if (auto st = gpu::writePng(o.png, extent.width, extent.height, px); !st)
-      VANTAGE_WARN("%s", st.error().message.c_str());
+    if (auto st = gpu::writePng(o.png, extent.width, extent.height, px); !st) r.pngError = st.error().message;
   }
   // Raster ceiling: the same records (the last frame's draw lists) with a pass-through shader.
   const auto ceiling = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
@@ -359,6 +358,11 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     std::fprintf(stderr, "vantage bench: expected VIEWSPACE.json[,VIEWSPACE.json...] (see vantage --help)\n");
     return kExitUsage;
   }
+  // The outputs' folders made before the work: a path that cannot be written fails at once.
+  for (const std::string* out : {&options->json, &options->csv, &options->png})
+    if (!out->empty())
+      if (auto st = makeParentFolder(*out); !st)
+        return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   // A scene file, or a list of view spaces placed on the synthetic stadium grid.
   BenchScene scene;
   std::optional<Scene> loadedScene;
@@ -495,9 +499,12 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   }
   VANTAGE_INFO("startup %.0f ms: %s", startup.firstFrame, phaseLog.c_str());
   std::printf("%s\n", out.dump(2).c_str());
-  if (!options->json.empty()) std::ofstream(options->json) << out.dump(2) << "\n";
-  if (!options->csv.empty()) {
-    std::ofstream csv(options->csv);
+  Status written = Ok{};
+  for (const BenchResult& r : results)
+    if (!r.pngError.empty()) written = Error{r.pngError};
+  if (written && !options->json.empty()) written = writeTextFile(options->json, out.dump(2) + "\n");
+  if (written && !options->csv.empty()) {
+    std::ostringstream csv;
     csv << "device,driver,lp_num_threads,characters,frames,median_frame_ms,p95_frame_ms,fps,visible,"
            "triangles,speedup_vs_naive\n";
     for (const auto& j : out["results"])
@@ -505,7 +512,9 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
           << ',' << j["characters"] << ',' << results.front().frameMs.size() << ',' << j["median_frame_ms"]
           << ',' << j["p95_frame_ms"] << ',' << 1000.0 / std::max(1e-9, j["median_frame_ms"].get<double>())
           << ',' << j["visible"] << ',' << j["triangles"] << ',' << j["speedup_vs_naive"] << "\n";
+    written = writeTextFile(options->csv, csv.str());
   }
+  if (!written) return std::fprintf(stderr, "error: %s\n", written.error().message.c_str()), kExitBadInput;
   return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
 }
 

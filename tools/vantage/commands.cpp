@@ -16,6 +16,7 @@
 #include "anim/pose.h"
 #include "asset/gltf_import.h"
 #include "cli.h"
+#include "core/file.h"
 #include "core/log.h"
 #include "gpu/commands.h"
 #include "gpu/context.h"
@@ -174,6 +175,8 @@ int runRender(int argc, char** argv) {
   if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
   auto out = args->get("--out");
   if (!out) return usageError("render", "--out OUT.png is required");
+  // Its folder made before the work (a folder named as the output is made by the scene's sink).
+  if (auto st = makeParentFolder(*out); !st) return inputError(st.error());
   if (looksLikeScene(args->positional[0])) {  // a crowd scene: frames along its camera path
     auto ctx = makeContext(*args, false);
     if (!ctx) return inputError(ctx.error());

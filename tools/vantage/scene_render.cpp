@@ -2,15 +2,16 @@
 // camera path, to PNG frames or an MP4 (through ffmpeg), with a progress line on stderr and a
 // stats JSON beside the output (frame times, visible counts, LOD histogram).
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
 #include "commands.h"
+#include "core/file.h"
 #include "core/log.h"
 #include "gpu/commands.h"
 #include "gpu/image_io.h"
@@ -44,8 +45,12 @@ class FrameSink {
                               std::to_string(w) + "x" + std::to_string(h) + " -r " +
                               std::to_string(fps) + " -i - -c:v libx264 -pix_fmt yuv420p '" + out + "'";
       if (out.find('\'') != std::string::npos) return Error{out + ": quote in the output name"};
+      // An ffmpeg that exits early (a bad output, a full disk) makes the next write fail, not
+      // SIGPIPE end the process without a word.
+      std::signal(SIGPIPE, SIG_IGN);
       s->pipe_ = popen(cmd.c_str(), "w");
       if (!s->pipe_) return Error{out + ": cannot start ffmpeg (install ffmpeg)"};
+      s->pattern_ = out;  // for errors
       s->statsPath_ = out + ".stats.json";
     } else if (out.find('%') != std::string::npos) {
       s->pattern_ = out;
@@ -66,7 +71,7 @@ class FrameSink {
   Status write(std::uint32_t index, const std::vector<std::uint8_t>& rgba) {
     if (pipe_) {
       if (std::fwrite(rgba.data(), 1, rgba.size(), pipe_) != rgba.size())
-        return Error{"ffmpeg stopped accepting frames"};
+        return Error{pattern_ + ": ffmpeg stopped accepting frames"};
       return Ok{};
     }
     char name[4096];
@@ -136,6 +141,12 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   std::vector<std::unique_ptr<render::OffscreenTarget>> targets;
   for (std::uint32_t i = 0; i < ring.size(); ++i)
     targets.push_back(std::make_unique<render::OffscreenTarget>(gpu, extent));
+  // Declared after what the frames use, so destroyed before it: a return with frames in flight
+  // (a frame that could not be written) waits for them first.
+  struct RetireOnReturn {
+    gpu::FrameRing& ring;
+    ~RetireOnReturn() { ring.waitAll(); }
+  } retire{ring};
   std::vector<std::int64_t> inSlot(ring.size(), -1);  // frame index last rendered in each slot
   std::vector<double> frameMs;
   std::vector<std::uint32_t> visible;
@@ -190,7 +201,8 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   stats["frame_ms"] = frameMs;
   stats["visible"] = visible;
   stats["lod_histogram"] = {{"0", lodHistogram[0]}, {"1", lodHistogram[1]}, {"2", lodHistogram[2]}};
-  std::ofstream(sink->get()->statsPath()) << stats.dump(2) << "\n";
+  if (auto st = writeTextFile(sink->get()->statsPath(), stats.dump(2) + "\n"); !st)
+    return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   VANTAGE_INFO("wrote %s (%u frames, %ux%u) and %s", out.c_str(), frames, extent.width, extent.height,
                sink->get()->statsPath().c_str());
   return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
