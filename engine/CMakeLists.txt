@@ -2,7 +2,7 @@
 # (docs/OVERVIEW.md explains each).
 vantage_add_library(core SOURCES core/log.cpp core/file.cpp core/camera.cpp DEPENDS glm::glm)
 vantage_add_library(asset SOURCES asset/character.cpp asset/gltf_import.cpp
-                    DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf)
+                    DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf vantage_stb)
 vantage_add_library(anim SOURCES anim/pose.cpp anim/ik.cpp DEPENDS vantage_asset)
 find_package(Qhull REQUIRED)
 vantage_add_library(viewspace SOURCES viewspace/view_space.cpp viewspace/hull.cpp

@@ -20,7 +20,7 @@ function(vantage_add_test name)
                        TIMEOUT 300)
 endfunction()
 
-vantage_add_test(vantage_asset_tests SOURCES asset_test.cpp DEPENDS vantage_asset LABELS cpu)
+vantage_add_test(vantage_asset_tests SOURCES asset_test.cpp DEPENDS vantage_asset vantage_stb LABELS cpu)
 vantage_add_test(vantage_anim_tests SOURCES anim_test.cpp DEPENDS vantage_anim LABELS cpu)
 add_subdirectory(benchmarks)
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <stb_image_write.h>
 #include <unistd.h>
 
 #include "asset/gltf_import.h"
@@ -347,6 +348,35 @@ TEST_F(TempDirTest, ExternalBufferInsideTheFolderLoads) {
 
 // ---------------------------------------------------------------------------------------------
 // Broken and hostile input.
+
+// A texture may be at most 8192 texels a side: a larger one is dropped, with a warning, before it
+// is decoded (a small PNG of one colour can declare 1 GB of texels). Images one row tall here.
+TEST_F(TempDirTest, TextureWiderThan8192TexelsIsIgnoredUndecoded) {
+  for (const int width : {8192, 8193}) {
+    writeExternalTriangle(dir_, "tri.bin", true);
+    const std::vector<std::uint8_t> row(std::size_t(width) * 4, 200);
+    ASSERT_TRUE(stbi_write_png((dir_ / "wide.png").c_str(), width, 1, 4, row.data(), width * 4));
+    std::string json = readText((dir_ / "tri.gltf").string());
+    const std::size_t at = json.find("\"meshes\"");
+    ASSERT_NE(at, std::string::npos);
+    json.insert(at, "\"images\": [{\"uri\": \"wide.png\"}], \"textures\": [{\"source\": 0}], "
+                    "\"materials\": [{\"pbrMetallicRoughness\": {\"baseColorTexture\": {\"index\": 0}}}], ");
+    const std::size_t indices = json.find("\"indices\": 4");
+    ASSERT_NE(indices, std::string::npos);
+    json.insert(indices, "\"material\": 0, ");
+    writeText(dir_ / "tri.gltf", json);
+    const Character c = load((dir_ / "tri.gltf").string());
+    ASSERT_EQ(c.materials.size(), 1u);
+    if (width == 8192) {
+      ASSERT_EQ(c.images.size(), 1u);
+      EXPECT_EQ(c.images[0].width, 8192u);
+      EXPECT_EQ(c.materials[0].baseColorImage, 0u);
+    } else {
+      EXPECT_TRUE(c.images.empty());
+      EXPECT_EQ(c.materials[0].baseColorImage, kNoIndex);
+    }
+  }
+}
 
 TEST(GltfImportErrors, MissingFile) {
   expectError(importGltf(badPath("does_not_exist.glb")), "does_not_exist.glb", "no such file");

@@ -3,6 +3,7 @@
 // Order of work: nodes (order, cycles) -> skins -> images -> materials -> meshes -> clips.
 #include "asset/gltf_import.h"
 
+#include <stb_image.h>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -137,24 +138,43 @@ bool fsWriteWholeFile(std::string* err, const std::string&, const std::vector<un
   return false;
 }
 
-// Images: URI images (data URI or confined file) are decoded as tinygltf reads them; images in
-// a bufferView are left alone here, because tinygltf hands us a pointer into the buffer without
-// checking the view's range. They are decoded later, after the view is validated.
+// Images: tinygltf reads a URI image (data URI or confined file) and hands its encoded bytes to
+// this callback, which keeps them as they are (`as_is`); an image in a bufferView is left alone,
+// because tinygltf hands us a pointer into the buffer without checking the view's range. Both are
+// decoded in Importer::buildImages, after the view is validated and the declared size checked.
 struct ImageContext {
-  bool decode = true;
+  bool keep = true;
 };
 
-bool loadImageCallback(tinygltf::Image* image, const int index, std::string* /*err*/,
-                       std::string* warn, int reqWidth, int reqHeight, const unsigned char* bytes,
-                       int size, void* user) {
+bool loadImageCallback(tinygltf::Image* image, const int /*index*/, std::string* /*err*/,
+                       std::string* /*warn*/, int /*reqWidth*/, int /*reqHeight*/,
+                       const unsigned char* bytes, int size, void* user) {
   const auto* ctx = static_cast<const ImageContext*>(user);
-  if (!ctx->decode || image->bufferView >= 0) return true;
-  std::string decodeErr;
-  // An undecodable texture is not worth failing the character for: warn, drop the texture.
-  if (!tinygltf::LoadImageData(image, index, &decodeErr, warn, reqWidth, reqHeight, bytes, size,
-                               nullptr)) {
-    if (warn) *warn += decodeErr;
-    image->image.clear();
+  if (!ctx->keep || image->bufferView >= 0) return true;
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+// A texture's side at most this: a small file must not make the importer decode gigabytes (a
+// 16384 x 16384 PNG of one colour is 0.8 MB, 1 GB decoded).
+constexpr int kMaxTextureSide = 8192;
+
+// Decodes an encoded image (PNG, JPEG, ...) into `image`; false with the reason otherwise.
+bool decodeImage(tinygltf::Image& image, int index, std::span<const std::uint8_t> encoded, std::string* why) {
+  if (encoded.size() > std::size_t(std::numeric_limits<int>::max())) return *why = "encoded image too large", false;
+  const int size = int(encoded.size());
+  int w = 0, h = 0, comp = 0;
+  if (stbi_info_from_memory(encoded.data(), size, &w, &h, &comp) && (w > kMaxTextureSide || h > kMaxTextureSide))
+    return *why = std::to_string(w) + " x " + std::to_string(h) + " texels, more than " +
+                  std::to_string(kMaxTextureSide) + " a side",
+           false;
+  std::string err, warn;
+  image.as_is = false;
+  image.image.clear();
+  if (!tinygltf::LoadImageData(&image, index, &err, &warn, 0, 0, encoded.data(), size, nullptr)) {
+    image.image.clear();
+    return *why = "cannot decode (" + oneLine(err) + ")", false;
   }
   return true;
 }
@@ -750,20 +770,25 @@ Status Importer::buildImages() {
   for (std::size_t i = 0; i < m_.images.size(); ++i) {
     tinygltf::Image& image = m_.images[i];
     const std::string where = "image " + str(i);
+    std::vector<std::uint8_t> uriBytes;  // a URI image's encoded bytes (loadImageCallback)
+    std::span<const std::uint8_t> encoded;
     if (image.bufferView >= 0) {
       Result<std::span<const std::uint8_t>> bytes = bufferView(image.bufferView, where);
       if (!bytes.ok()) return bytes.error();
-      if (bytes->size() > std::size_t(std::numeric_limits<int>::max()))
-        return fail(where, "encoded image too large");
-      std::string err, warn;
-      image.image.clear();
-      if (!tinygltf::LoadImageData(&image, int(i), &err, &warn, 0, 0, bytes->data(),
-                                   int(bytes->size()), nullptr))
-        image.image.clear();
+      encoded = *bytes;
+    } else if (image.as_is) {
+      uriBytes.swap(image.image);
+      encoded = uriBytes;
     }
+    // An image that cannot be used is not worth failing the character for: warn, drop the texture.
+    std::string why;
     Image out;
-    if (image.image.empty() || !toRgba8(image, &out)) {
-      VANTAGE_WARN("%s: %s: cannot decode, texture ignored", name_.c_str(), where.c_str());
+    if (encoded.empty())
+      why = "no image data";
+    else if (decodeImage(image, int(i), encoded, &why) && !toRgba8(image, &out))
+      why = "unsupported pixel format";
+    if (!why.empty()) {
+      VANTAGE_WARN("%s: %s: %s, texture ignored", name_.c_str(), where.c_str(), why.c_str());
       continue;
     }
     imageMap_[i] = std::uint32_t(c_.images.size());
