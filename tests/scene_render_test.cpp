@@ -408,6 +408,120 @@ TEST_F(SceneRender, TheSkyDoesNotDependOnTheDepthRange) {
   }
 }
 
+// A host application's own Vulkan instance (validation on, its own messenger counting warnings
+// and errors) and device, created the way render::SceneRenderer's users would: the device on
+// the fixture's physical device, with `features` (gpu::DeviceFeatures, or less).
+struct HostDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  std::uint32_t family = 0;
+  std::uint32_t messages = 0;
+
+  static VKAPI_ATTR VkBool32 VKAPI_CALL count(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    ++static_cast<HostDevice*>(user)->messages;
+    ADD_FAILURE() << "host's validation: " << data->pMessage;
+    return VK_FALSE;
+  }
+  HostDevice(const std::string& deviceName, const VkPhysicalDeviceFeatures2* features) {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.apiVersion = VK_API_VERSION_1_3;
+    const char* layer = "VK_LAYER_KHRONOS_validation";
+    const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+    VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    ici.pApplicationInfo = &app;
+    ici.enabledLayerCount = ici.enabledExtensionCount = 1;
+    ici.ppEnabledLayerNames = &layer;
+    ici.ppEnabledExtensionNames = &extension;
+    EXPECT_EQ(vkCreateInstance(&ici, nullptr, &instance), VK_SUCCESS);
+    VkDebugUtilsMessengerCreateInfoEXT mci{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    mci.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mci.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+    mci.pfnUserCallback = &count;
+    mci.pUserData = this;
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    EXPECT_EQ(create(instance, &mci, nullptr, &messenger), VK_SUCCESS);
+    std::uint32_t n = 0;
+    vkEnumeratePhysicalDevices(instance, &n, nullptr);
+    std::vector<VkPhysicalDevice> all(n);
+    vkEnumeratePhysicalDevices(instance, &n, all.data());
+    for (VkPhysicalDevice d : all) {
+      VkPhysicalDeviceProperties props;
+      vkGetPhysicalDeviceProperties(d, &props);
+      if (deviceName == props.deviceName) physical = d;
+    }
+    EXPECT_NE(physical, VK_NULL_HANDLE) << deviceName;
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qci.queueFamilyIndex = family;  // 0: graphics and compute on lavapipe (adopt checks)
+    qci.queueCount = 1;
+    qci.pQueuePriorities = &priority;
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, features};
+    dci.queueCreateInfoCount = 1;
+    dci.pQueueCreateInfos = &qci;
+    EXPECT_EQ(vkCreateDevice(physical, &dci, nullptr, &device), VK_SUCCESS);
+    vkGetDeviceQueue(device, family, 0, &queue);
+  }
+  ~HostDevice() {
+    vkDestroyDevice(device, nullptr);
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance, messenger, nullptr);
+    vkDestroyInstance(instance, nullptr);
+  }
+  gpu::ExternalDevice external(const VkPhysicalDeviceFeatures2* features) const {
+    return {instance, physical, device, queue, family, features, ""};
+  }
+};
+
+// An application with its own instance and device hands them to gpu::Context::adopt: the scene
+// renderer draws on them the frame it draws on a device of its own, the host's validation layer
+// reports nothing, and the host's device outlives the Context (destroyed by the host, after).
+TEST_F(SceneRender, DrawsOnAHostApplicationsOwnDevice) {
+  const StandView v;
+  render::SceneRenderer own(*ctx_, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                            render::kDepthFormat, 1, v.options);
+  const auto expected = renderScene(*ctx_, own, v.camera);
+
+  VkPhysicalDevice physical = ctx_->physicalDevice();
+  const gpu::DeviceFeatures features(physical);
+  HostDevice host(ctx_->info().name, &features.features);
+  {
+    auto adopted = gpu::Context::adopt(host.external(&features.features));
+    ASSERT_TRUE(adopted.ok()) << adopted.error().message;
+    gpu::Context& ctx = **adopted;
+    EXPECT_EQ(ctx.device(), host.device);
+    render::SceneRenderer embedded(ctx, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                                   render::kDepthFormat, 1, v.options);
+    EXPECT_TRUE(renderScene(ctx, embedded, v.camera) == expected);
+  }
+  // The host's device still works after the Context is gone.
+  VkFence fence = VK_NULL_HANDLE;
+  const VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  EXPECT_EQ(vkCreateFence(host.device, &fci, nullptr, &fence), VK_SUCCESS);
+  vkDestroyFence(host.device, fence, nullptr);
+  EXPECT_EQ(vkDeviceWaitIdle(host.device), VK_SUCCESS);
+  EXPECT_EQ(host.messages, 0u);
+}
+
+// A device created without what Vantage needs is refused, naming what it lacks.
+TEST_F(SceneRender, AdoptingADeviceWithoutTheFeaturesItNeedsFails) {
+  const VkPhysicalDeviceFeatures2 none{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  HostDevice host(ctx_->info().name, &none);
+  auto adopted = gpu::Context::adopt(host.external(&none));
+  ASSERT_FALSE(adopted.ok());
+  EXPECT_NE(adopted.error().message.find("was not created with dynamicRendering, synchronization2"), std::string::npos)
+      << adopted.error().message;
+  EXPECT_NE(adopted.error().message.find("multiDrawIndirect"), std::string::npos) << adopted.error().message;
+  gpu::ExternalDevice noQueue = host.external(&none);
+  noQueue.queue = VK_NULL_HANDLE;
+  EXPECT_FALSE(gpu::Context::adopt(noQueue).ok());
+}
+
 class SceneRenderSync : public test::GpuTest,
                         public ::testing::WithParamInterface<render::CrowdSkinning> {
  protected:

@@ -163,7 +163,80 @@ std::uint32_t findMappedMainMemoryType(const VkPhysicalDeviceMemoryProperties& m
   return Context::kNoMemoryType;
 }
 
+// The queue families of `physical` that do both graphics and compute (every conformant device
+// has one).
+std::vector<std::uint32_t> graphicsComputeFamilies(VkPhysicalDevice physical) {
+  std::uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+  const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < count; ++i)
+    if ((families[i].queueFlags & need) == need) out.push_back(i);
+  return out;
+}
+
+// The struct of type `sType` in a pNext chain, or null.
+template <class T>
+const T* findInChain(const void* next, VkStructureType sType) {
+  for (auto* s = static_cast<const VkBaseInStructure*>(next); s; s = s->pNext)
+    if (s->sType == sType) return reinterpret_cast<const T*>(s);
+  return nullptr;
+}
+
+// Whether `features` (what a device offers, or what it was created with: `what` says which)
+// holds everything Vantage needs, and the device's subgroups the ballot the cull pass uses.
+Status checkRequirements(VkPhysicalDevice physical, const DeviceInfo& info,
+                         const VkPhysicalDeviceFeatures2& features, const char* what) {
+  if (info.apiVersion < VK_API_VERSION_1_3) return Error{info.name + ": does not support Vulkan 1.3"};
+  const auto* f12 = findInChain<VkPhysicalDeviceVulkan12Features>(
+      features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
+  const auto* f13 = findInChain<VkPhysicalDeviceVulkan13Features>(
+      features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
+  std::string missing;
+  auto need = [&](bool has, const char* name) {
+    if (!has) missing += std::string(missing.empty() ? "" : ", ") + name;
+  };
+  need(f13 && f13->dynamicRendering, "dynamicRendering");
+  need(f13 && f13->synchronization2, "synchronization2");
+  need(f13 && f13->maintenance4, "maintenance4");
+  need(f12 && f12->drawIndirectCount, "drawIndirectCount");
+  need(features.features.multiDrawIndirect, "multiDrawIndirect");
+  need(features.features.drawIndirectFirstInstance, "drawIndirectFirstInstance");
+  if (!missing.empty()) return Error{info.name + ": " + what + " " + missing};
+  // The cull pass counts its visible instances with one atomic per subgroup (subgroup ballot).
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vkGetPhysicalDeviceProperties2(physical, &props2);
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
+    return Error{info.name + ": lacks subgroup ballot operations in compute shaders"};
+  return Ok{};
+}
+
 }  // namespace
+
+DeviceFeatures::DeviceFeatures(VkPhysicalDevice physical) {
+  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
+                                          &have13};
+  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
+  vkGetPhysicalDeviceFeatures2(physical, &have);
+  features.pNext = &vulkan12;
+  vulkan12.pNext = &vulkan13;
+  vulkan13.dynamicRendering = VK_TRUE;
+  vulkan13.synchronization2 = VK_TRUE;
+  vulkan13.maintenance4 = VK_TRUE;  // required by 1.3; glslang emits LocalSizeId for vulkan1.3
+  vulkan12.drawIndirectCount = VK_TRUE;
+  vulkan12.scalarBlockLayout = have12.scalarBlockLayout;
+  VkPhysicalDeviceFeatures& f = features.features;
+  f.shaderSampledImageArrayDynamicIndexing = have.features.shaderSampledImageArrayDynamicIndexing;
+  f.multiDrawIndirect = VK_TRUE;  // one indirect-count draw covers every (archetype, LOD) bucket
+  f.drawIndirectFirstInstance = VK_TRUE;  // each bucket starts at its own firstInstance
+  f.samplerAnisotropy = have.features.samplerAnisotropy;
+  f.largePoints = have.features.largePoints;  // far characters as point sprites
+}
 
 Result<std::vector<std::string>> listDevices() {
   ContextOptions none;
@@ -275,62 +348,19 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   Result<VkPhysicalDevice> physical = choosePhysicalDevice(ctx->instance_, options.device);
   if (!physical) return physical.error();
   ctx->physical_ = *physical;
-  ctx->info_ = describe(ctx->physical_);
-  VkPhysicalDeviceProperties props;
-  vkGetPhysicalDeviceProperties(ctx->physical_, &props);
-  ctx->limits_ = props.limits;
-  vkGetPhysicalDeviceMemoryProperties(ctx->physical_, &ctx->memory_);
-  ctx->mappedMainMemoryType_ = findMappedMainMemoryType(ctx->memory_);
+  ctx->describePhysicalDevice();
 
-  // One queue family that does graphics and compute (every conformant device has one).
-  std::uint32_t familyCount = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, nullptr);
-  std::vector<VkQueueFamilyProperties> families(familyCount);
-  vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &familyCount, families.data());
-  ctx->queueFamily_ = ~0u;
-  for (std::uint32_t i = 0; i < familyCount; ++i) {
-    const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-    if ((families[i].queueFlags & need) == need) {
-      ctx->queueFamily_ = i;
-      break;
-    }
-  }
-  if (ctx->queueFamily_ == ~0u) return Error{ctx->info_.name + ": no graphics+compute queue"};
+  const std::vector<std::uint32_t> families = graphicsComputeFamilies(ctx->physical_);
+  if (families.empty()) return Error{ctx->info_.name + ": no graphics+compute queue"};
+  ctx->queueFamily_ = families.front();
 
-  // Features: Vulkan 1.2 indirect count, 1.3 dynamic rendering and synchronization2.
   VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
                                           &have13};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
   vkGetPhysicalDeviceFeatures2(ctx->physical_, &have);
-  if (!have13.dynamicRendering || !have13.synchronization2 || !have12.drawIndirectCount ||
-      !have.features.drawIndirectFirstInstance)
-    return Error{ctx->info_.name + ": lacks dynamicRendering, synchronization2, drawIndirectCount "
-                                   "or drawIndirectFirstInstance"};
-  // The cull pass counts its visible instances with one atomic per subgroup (subgroup ballot).
-  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
-  vkGetPhysicalDeviceProperties2(ctx->physical_, &props2);
-  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
-      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT))
-    return Error{ctx->info_.name + ": lacks subgroup ballot operations in compute shaders"};
-
-  VkPhysicalDeviceVulkan13Features use13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  use13.dynamicRendering = VK_TRUE;
-  use13.synchronization2 = VK_TRUE;
-  use13.maintenance4 = VK_TRUE;  // required by 1.3; glslang emits LocalSizeId for vulkan1.3
-  VkPhysicalDeviceVulkan12Features use12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                         &use13};
-  use12.drawIndirectCount = VK_TRUE;
-  use12.scalarBlockLayout = have12.scalarBlockLayout;
-  VkPhysicalDeviceFeatures2 use{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &use12};
-  use.features.shaderSampledImageArrayDynamicIndexing =
-      have.features.shaderSampledImageArrayDynamicIndexing;
-  use.features.multiDrawIndirect = have.features.multiDrawIndirect;
-  // Crowd draw records start each (archetype, LOD) bucket at its own firstInstance.
-  use.features.drawIndirectFirstInstance = VK_TRUE;
-  use.features.samplerAnisotropy = have.features.samplerAnisotropy;
-  use.features.largePoints = have.features.largePoints;  // far characters as point sprites
+  VANTAGE_RETURN_IF_ERROR(checkRequirements(ctx->physical_, ctx->info_, have, "lacks"));
+  const DeviceFeatures use(ctx->physical_);
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -339,7 +369,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   qci.pQueuePriorities = &priority;
   std::vector<const char*> deviceExtensions;
   if (options.presentation) deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &use};
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &use.features};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
   dci.enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensions.size());
@@ -347,15 +377,51 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   if (VkResult r = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_); r != VK_SUCCESS)
     return Error{ctx->info_.name + ": cannot create device: " + resultName(r)};
   vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+  ctx->createDeviceObjects(options.pipelineCachePath);
+  return ctx;
+}
 
+Result<std::unique_ptr<Context>> Context::adopt(const ExternalDevice& d) {
+  if (!d.instance || !d.physicalDevice || !d.device || !d.queue || !d.enabledFeatures)
+    return Error{"adopting a device: the instance, physical device, device, queue and enabled "
+                 "features are all required"};
+  std::unique_ptr<Context> ctx(new Context());
+  ctx->ownsDevice_ = false;
+  ctx->instance_ = d.instance;
+  ctx->physical_ = d.physicalDevice;
+  ctx->device_ = d.device;
+  ctx->queue_ = d.queue;
+  ctx->queueFamily_ = d.queueFamily;
+  ctx->describePhysicalDevice();
+  const std::vector<std::uint32_t> families = graphicsComputeFamilies(ctx->physical_);
+  if (std::find(families.begin(), families.end(), d.queueFamily) == families.end())
+    return Error{ctx->info_.name + ": queue family " + std::to_string(d.queueFamily) +
+                 " does not do both graphics and compute"};
+  VANTAGE_RETURN_IF_ERROR(checkRequirements(ctx->physical_, ctx->info_, *d.enabledFeatures,
+                                            "was not created with"));
+  // Far characters stay quads unless the host enabled large points.
+  if (!d.enabledFeatures->features.largePoints) ctx->limits_.pointSizeRange[1] = 1.0f;
+  ctx->createDeviceObjects(d.pipelineCachePath);
+  return ctx;
+}
+
+void Context::describePhysicalDevice() {
+  info_ = describe(physical_);
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  limits_ = props.limits;
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+  mappedMainMemoryType_ = findMappedMainMemoryType(memory_);
+}
+
+void Context::createDeviceObjects(const std::string& pipelineCachePath) {
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pci.queueFamilyIndex = ctx->queueFamily_;
-  VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->oneShotPool_));
+  pci.queueFamilyIndex = queueFamily_;
+  VK_CHECK(vkCreateCommandPool(device_, &pci, nullptr, &oneShotPool_));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VK_CHECK(vkCreateFence(ctx->device_, &fci, nullptr, &ctx->oneShotFence_));
-  if (!options.pipelineCachePath.empty()) ctx->loadPipelineCache(options.pipelineCachePath);
-  return ctx;
+  VK_CHECK(vkCreateFence(device_, &fci, nullptr, &oneShotFence_));
+  if (!pipelineCachePath.empty()) loadPipelineCache(pipelineCachePath);
 }
 
 std::string defaultPipelineCachePath() {
@@ -418,13 +484,16 @@ void Context::savePipelineCache() const {
 
 Context::~Context() {
   if (device_) {
-    vkDeviceWaitIdle(device_);  // teardown only
+    // Teardown only. An adopted device may be running the host's work: Vantage's one-shot
+    // submissions were waited for, and its pipelines' cache is not in use by the device.
+    if (ownsDevice_) vkDeviceWaitIdle(device_);
     savePipelineCache();
     if (pipelineCache_) vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
-    vkDestroyFence(device_, oneShotFence_, nullptr);
-    vkDestroyCommandPool(device_, oneShotPool_, nullptr);
-    vkDestroyDevice(device_, nullptr);
+    if (oneShotFence_) vkDestroyFence(device_, oneShotFence_, nullptr);
+    if (oneShotPool_) vkDestroyCommandPool(device_, oneShotPool_, nullptr);
+    if (ownsDevice_) vkDestroyDevice(device_, nullptr);
   }
+  if (!ownsDevice_) return;
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));

@@ -2,8 +2,8 @@
 // Picks lavapipe on machines without a GPU and a conformant GPU elsewhere; `--device` or
 // VANTAGE_DEVICE selects one by index or by a substring of its name. Validation (and
 // synchronization validation) can be switched on; every message of warning or error severity
-// is counted, so tests can demand zero. No global state: several contexts may coexist, and a
-// host application will later hand in its own instance and device.
+// is counted, so tests can demand zero. No global state: several contexts may coexist. A host
+// application with its own instance and device hands them in instead (Context::adopt).
 #pragma once
 
 #include <atomic>
@@ -34,6 +34,36 @@ struct ContextOptions {
 // $XDG_CACHE_HOME/vantage/pipelines.bin, else ~/.cache/vantage/pipelines.bin ("" if none).
 std::string defaultPipelineCachePath();
 
+// What Vantage needs enabled on a VkDevice, for a host application that creates its own and
+// hands it to Context::adopt: Vulkan 1.3's dynamic rendering and synchronization2, 1.2's indirect
+// count draws, multi-draw indirect with firstInstance, and whatever `physical` offers of the
+// optional features (large points: far characters as point sprites). `features` heads the chain
+// features -> vulkan12 -> vulkan13, for VkDeviceCreateInfo::pNext (merge in the host's own).
+struct DeviceFeatures {
+  explicit DeviceFeatures(VkPhysicalDevice physical);
+  DeviceFeatures(const DeviceFeatures&) = delete;  // the chain points into this object
+  DeviceFeatures& operator=(const DeviceFeatures&) = delete;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  VkPhysicalDeviceVulkan12Features vulkan12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features vulkan13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+};
+
+// A host application's Vulkan objects, which a Context adopting them uses and never destroys.
+struct ExternalDevice {
+  VkInstance instance = VK_NULL_HANDLE;  // Vulkan 1.3
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  // A queue of a graphics + compute family. Vantage submits to it only inside its own calls
+  // (uploads while a renderer is built, Context::submitAndWait, gpu::FrameRing), on the calling
+  // thread: the host keeps other threads off the queue meanwhile, as Vulkan requires.
+  VkQueue queue = VK_NULL_HANDLE;
+  std::uint32_t queueFamily = 0;
+  // The chain `device` was created with (VkDeviceCreateInfo::pNext): it must enable what
+  // DeviceFeatures requires; its optional features decide what Vantage uses.
+  const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
+  std::string pipelineCachePath;  // as ContextOptions::pipelineCachePath
+};
+
 struct DeviceInfo {
   std::string name;
   std::string driverName;
@@ -46,6 +76,9 @@ struct DeviceInfo {
 class Context {
  public:
   static Result<std::unique_ptr<Context>> create(const ContextOptions& options);
+  // Wraps a host's device; errors name what it lacks. Validation messages are the host's to
+  // count (validationMessageCount stays 0). Destroy the Context before the host's device.
+  static Result<std::unique_ptr<Context>> adopt(const ExternalDevice& device);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -87,6 +120,10 @@ class Context {
 
  private:
   Context() = default;
+  // The physical device's name, limits and memory, once physical_ is set.
+  void describePhysicalDevice();
+  // Vantage's own objects on device_: the one-shot pool and fence, the pipeline cache.
+  void createDeviceObjects(const std::string& pipelineCachePath);
   VkCommandBuffer beginOneShot();
   void endOneShot(VkCommandBuffer cb);
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -94,6 +131,7 @@ class Context {
                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                   void* user);
 
+  bool ownsDevice_ = true;  // false when adopted: the instance and device are the host's
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
