@@ -59,7 +59,7 @@ vantage_add_test(vantage_culling_oracle_tests SOURCES culling_oracle_test.cpp
 # CLI: exit codes and one-line messages for bad input, and the window path under Xvfb.
 set(cli_script ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_case.sh)
 foreach(case version render_png validate_ok missing_file empty_file truncated_glb wrong_magic
-             joints_out_of_range skin_missing_node node_cycle uri_escape bad_size unknown_option
+             joints_out_of_range skin_missing_node node_cycle uri_escape bad_size character_not_png unknown_option
              unknown_clip pose_json pose_camera_at_lookat pose_barycentric_needs_sphere
              pose_bad_weights pose_bad_viewspace pose_asset_escape render_viewspace bench_smoke bench_layers
              bench_bad_count bench_bad_seconds bench_more_than_seats outputs_in_new_folders output_unwritable

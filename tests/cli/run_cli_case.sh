@@ -52,6 +52,10 @@ case $case_name in
   uri_escape)
     f=$data/bad/uri_escape.gltf; expect 1 'outside|absolute' "$f" -- validate "$f" ;;
   bad_size) expect 2 '' "" -- render "$fig" --out "$work/x.png" --size 12xfoo ;;
+  character_not_png)
+    expect 2 '' "" -- render "$fig" --out "$work/new/x.mp4"
+    grep -q 'renders one PNG' "$err" || fail "no message about the PNG output"
+    [ ! -e "$work/new" ] || fail "a folder was made for a refused output" ;;
   unknown_option) expect 2 '' "" -- render "$fig" --out "$work/x.png" --frobnicate ;;
   unknown_clip) expect 1 'no clip' "$fig" -- render "$fig" --out "$work/x.png" --clip Dance ;;
   pose_json)

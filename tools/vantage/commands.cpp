@@ -175,9 +175,12 @@ int runRender(int argc, char** argv) {
   if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
   auto out = args->get("--out");
   if (!out) return usageError("render", "--out OUT.png is required");
+  const bool scene = looksLikeScene(args->positional[0]);
+  if (!scene && (out->size() < 5 || out->compare(out->size() - 4, 4, ".png") != 0))
+    return usageError("render", "--out " + *out + ": a character or view space renders one PNG (NAME.png)");
   // Its folder made before the work (a folder named as the output is made by the scene's sink).
   if (auto st = makeParentFolder(*out); !st) return inputError(st.error());
-  if (looksLikeScene(args->positional[0])) {  // a crowd scene: frames along its camera path
+  if (scene) {  // a crowd scene: frames along its camera path
     auto ctx = makeContext(*args, false);
     if (!ctx) return inputError(ctx.error());
     return renderScene(*args, args->positional[0], **ctx, *out);
