@@ -499,11 +499,15 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   }
   VANTAGE_INFO("startup %.0f ms: %s", startup.firstFrame, phaseLog.c_str());
   std::printf("%s\n", out.dump(2).c_str());
-  Status written = Ok{};
+  // Every output is written that can be; the first that could not is the error.
+  std::string failure;
+  auto record = [&](const Status& st) {
+    if (!st && failure.empty()) failure = st.error().message;
+  };
   for (const BenchResult& r : results)
-    if (!r.pngError.empty()) written = Error{r.pngError};
-  if (written && !options->json.empty()) written = writeTextFile(options->json, out.dump(2) + "\n");
-  if (written && !options->csv.empty()) {
+    if (!r.pngError.empty()) record(Error{r.pngError});
+  if (!options->json.empty()) record(writeTextFile(options->json, out.dump(2) + "\n"));
+  if (!options->csv.empty()) {
     std::ostringstream csv;
     csv << "device,driver,lp_num_threads,characters,frames,median_frame_ms,p95_frame_ms,fps,visible,"
            "triangles,speedup_vs_naive\n";
@@ -512,9 +516,9 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
           << ',' << j["characters"] << ',' << results.front().frameMs.size() << ',' << j["median_frame_ms"]
           << ',' << j["p95_frame_ms"] << ',' << 1000.0 / std::max(1e-9, j["median_frame_ms"].get<double>())
           << ',' << j["visible"] << ',' << j["triangles"] << ',' << j["speedup_vs_naive"] << "\n";
-    written = writeTextFile(options->csv, csv.str());
+    record(writeTextFile(options->csv, csv.str()));
   }
-  if (!written) return std::fprintf(stderr, "error: %s\n", written.error().message.c_str()), kExitBadInput;
+  if (!failure.empty()) return std::fprintf(stderr, "error: %s\n", failure.c_str()), kExitBadInput;
   return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
 }
 
