@@ -522,6 +522,33 @@ TEST_F(SceneRender, AdoptingADeviceWithoutTheFeaturesItNeedsFails) {
   EXPECT_FALSE(gpu::Context::adopt(noQueue).ok());
 }
 
+// The 1.3 features may come in their own (promoted) structs, as a host written against the
+// extensions enables them: adopted, and the frame drawn with them matches.
+TEST_F(SceneRender, AdoptingAcceptsThePromotedFeatureStructs) {
+  VkPhysicalDeviceMaintenance4Features maintenance4{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_FEATURES};
+  maintenance4.maintenance4 = VK_TRUE;
+  VkPhysicalDeviceSynchronization2Features sync2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SYNCHRONIZATION_2_FEATURES,
+                                                 &maintenance4};
+  sync2.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceDynamicRenderingFeatures rendering{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES,
+                                                     &sync2};
+  rendering.dynamicRendering = VK_TRUE;
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &rendering};
+  v12.drawIndirectCount = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
+  features.features.multiDrawIndirect = features.features.drawIndirectFirstInstance = VK_TRUE;
+  features.features.largePoints = VK_TRUE;
+  HostDevice host(ctx_->info().name, &features);
+  auto adopted = gpu::Context::adopt(host.external(&features));
+  ASSERT_TRUE(adopted.ok()) << adopted.error().message;
+  const StandView v;
+  render::SceneRenderer own(*ctx_, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                            render::kDepthFormat, 1, v.options);
+  render::SceneRenderer embedded(**adopted, v.scene.crowd, &v.scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, v.options);
+  EXPECT_TRUE(renderScene(**adopted, embedded, v.camera) == renderScene(*ctx_, own, v.camera));
+}
+
 class SceneRenderSync : public test::GpuTest,
                         public ::testing::WithParamInterface<render::CrowdSkinning> {
  protected:

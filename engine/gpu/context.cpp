@@ -194,13 +194,22 @@ Status checkRequirements(VkPhysicalDevice physical, const DeviceInfo& info,
       features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES);
   const auto* f13 = findInChain<VkPhysicalDeviceVulkan13Features>(
       features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES);
+  // A host may have enabled the 1.3 features through their own (promoted) structs instead.
+  const auto* dynamicRendering = findInChain<VkPhysicalDeviceDynamicRenderingFeatures>(
+      features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES);
+  const auto* synchronization2 = findInChain<VkPhysicalDeviceSynchronization2Features>(
+      features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SYNCHRONIZATION_2_FEATURES);
+  const auto* maintenance4 = findInChain<VkPhysicalDeviceMaintenance4Features>(
+      features.pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_FEATURES);
   std::string missing;
   auto need = [&](bool has, const char* name) {
     if (!has) missing += std::string(missing.empty() ? "" : ", ") + name;
   };
-  need(f13 && f13->dynamicRendering, "dynamicRendering");
-  need(f13 && f13->synchronization2, "synchronization2");
-  need(f13 && f13->maintenance4, "maintenance4");
+  need((f13 && f13->dynamicRendering) || (dynamicRendering && dynamicRendering->dynamicRendering),
+       "dynamicRendering");
+  need((f13 && f13->synchronization2) || (synchronization2 && synchronization2->synchronization2),
+       "synchronization2");
+  need((f13 && f13->maintenance4) || (maintenance4 && maintenance4->maintenance4), "maintenance4");
   need(f12 && f12->drawIndirectCount, "drawIndirectCount");
   need(features.features.multiDrawIndirect, "multiDrawIndirect");
   need(features.features.drawIndirectFirstInstance, "drawIndirectFirstInstance");
