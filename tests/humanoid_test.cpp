@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "asset/gltf_import.h"
@@ -220,6 +222,19 @@ TEST(Humanoid, WritesGlbAndGltfFilesByExtension) {
   auto bad = hm::write(*model, (dir / "humanoid.obj").string());
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("unknown extension"), std::string::npos);
+}
+
+// The folder an output is named in is made (as `mkdir -p`), as for every output of the tools.
+TEST(Humanoid, WritesIntoAFolderNotMadeYet) {
+  auto model = hm::build({});
+  ASSERT_TRUE(model.ok());
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("vantage_humanoid_folder_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::string path = (dir / "a" / "b" / "person.glb").string();
+  ASSERT_TRUE(hm::write(*model, path).ok()) << path;
+  EXPECT_TRUE(vantage::importGltf(path).ok());
+  std::filesystem::remove_all(dir);
 }
 
 struct BadParam {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "body.h"
+#include "core/file.h"
 #include "gltf_out.h"
 
 namespace vantage::humanoid {
@@ -94,6 +95,7 @@ Status write(const tinygltf::Model& model, const std::string& path) {
     return Error{path + ": unknown extension (expected .glb or .gltf)"};
   auto bytes = encode(model, container);
   if (!bytes) return Error{path + ": " + bytes.error().message};
+  VANTAGE_RETURN_IF_ERROR(makeParentFolder(path));  // as every output of the tools
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   if (f) f.write(reinterpret_cast<const char*>(bytes->data()), std::streamsize(bytes->size()));
   if (f) f.close();
