@@ -21,6 +21,8 @@ layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counter
 layout(std430, set = 0, binding = 18) writeonly buffer VisibleList { uint visibleList[]; };
 // instances[] as texels (gpu_types.h, VANTAGE_INSTANCE_TEXELS): the bound is texel 11.
 layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
+// The states read as texels (InstanceStateGpu: 3 texels, info the third), written as storage.
+layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 
 void main() {
   const uint index = gl_GlobalInvocationID.x;
@@ -44,7 +46,7 @@ void main() {
   if (count != 0u && subgroupElect()) first = atomicAdd(counters.visible.x, count);
   first = subgroupBroadcastFirst(first);
   if (!visible) {
-    if (instance && states[index].info.y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
+    if (instance && texelFetch(stateTexelsUint, int(index) * 3 + 2).y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
     return;
   }
   const uint slot = first + subgroupBallotExclusiveBitCount(ballot);

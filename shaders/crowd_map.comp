@@ -16,12 +16,9 @@ layout(std430, set = 0, binding = 8) writeonly buffer Stencils { StencilGpu sten
 layout(std430, set = 0, binding = 9) buffer Buckets { DrawCommandGpu buckets[]; };
 layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 11) buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 12) readonly buffer BucketInfo { CrowdBucketGpu bucketInfo[]; };
 layout(std430, set = 0, binding = 13) writeonly buffer Slots { CrowdSlotGpu slots[]; };
-layout(std430, set = 0, binding = 14) readonly buffer Impostors { ImpostorArchetypeGpu impostors[]; };
 layout(std430, set = 0, binding = 16) writeonly buffer Quads { ImpostorQuadGpu quads[]; };
 layout(std430, set = 0, binding = 17) writeonly buffer BlendList { uint blendList[]; };
-layout(std430, set = 0, binding = 18) readonly buffer VisibleList { uint visibleList[]; };
 
 layout(push_constant) uniform Push { CrowdCullPush push; };
 // The static per-instance, wave-path and atlas-row data as texels (float and uint views of the
@@ -36,6 +33,13 @@ layout(set = 0, binding = 6) uniform samplerBuffer instanceTexels;
 layout(set = 0, binding = 15) uniform samplerBuffer rowTexels;
 layout(set = 0, binding = 19) uniform usamplerBuffer instanceTexelsUint;
 layout(set = 0, binding = 20) uniform usamplerBuffer waveTexelsUint;
+// Read as texels too, though written: the states (InstanceStateGpu, 3 texels; this pass writes
+// them as storage, each invocation its own), culling's visible list, and the per-bucket
+// (CrowdBucketGpu) and per-archetype (ImpostorArchetypeGpu) tables, one texel each.
+layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
+layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
+layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
+layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
@@ -70,7 +74,7 @@ float impostorPixels(ImpostorQuadGpu q, out bool point) {
 void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
-  const uint index = visibleList[slot];
+  const uint index = texelFetch(visibleTexels, int(slot)).x;
   const vec4 bound = instanceTexel(index, 11);
   const uvec4 info = texelFetch(instanceTexelsUint, int(index) * VANTAGE_INSTANCE_TEXELS + 9);
   const mat4 placement = instanceMatrix(index, 0);
@@ -80,7 +84,7 @@ void main() {
       texelFetch(archetypeTexelsUint, a), texelFetch(archetypeTexelsUint, a + 1), texelFetch(archetypeTexelsUint, a + 2),
       texelFetch(archetypeTexelsUint, a + 3), texelFetch(archetypeTexels, a + 4), texelFetch(archetypeTexels, a + 5),
       texelFetch(archetypeTexels, a + 6), texelFetch(archetypeTexels, a + 7));
-  const uvec4 state = states[index].info;
+  const uvec4 state = texelFetch(stateTexelsUint, int(index) * 3 + 2);  // info
 
   const uint lod = chooseLod(projectedRadius(bound.xyz, bound.w), state.z != 0u ? state.x : 0u, arch.stencil.z);
   uint pathSample;
@@ -100,7 +104,7 @@ void main() {
     const uint pose = known.y != 0u ? known.x : searched;
     stencils[slot].header = uvec4(0u, index, pose, 0u);
     // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
-    const uint row = impostors[info.x].rows.x + pose;
+    const uint row = texelFetch(impostorTexels, int(info.x)).x + pose;  // rows.x
     const ImpostorRowGpu tile = ImpostorRowGpu(texelFetch(rowTexels, int(row) * 2),
                                                texelFetch(rowTexels, int(row) * 2 + 1));
     const float scale = instanceTexel(index, 8).x;
@@ -118,7 +122,7 @@ void main() {
   const uint bucket = info.x * VANTAGE_MAX_LODS + lod;
   // Compute skinning: room for this character's vertices (none left: it is not drawn).
   uint first = VANTAGE_NONE;
-  const uint count = bucketInfo[bucket].mesh.y;
+  const uint count = texelFetch(bucketInfoTexels, int(bucket)).y;  // mesh.y
   if (push.skinnedCapacity != 0u && !impostor) {
     first = atomicAdd(counters.visible.y, count);
     if (first > push.skinnedCapacity || count > push.skinnedCapacity - first) first = VANTAGE_NONE;  // full

@@ -225,7 +225,8 @@ CrowdRenderer::~CrowdRenderer() {
                          texels_.stationsUint, texels_.instances, texels_.instancesUint, texels_.waveSamples,
                          texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
                          texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
-                         texels_.palettes, texels_.slotsUint, texels_.skinned})
+                         texels_.palettes, texels_.slotsUint, texels_.skinned, texels_.statesUint,
+                         texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -264,13 +265,13 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     bucketInfo.push_back({glm::uvec4(l.firstVertex, l.vertexCount, 0, 0)});
     lodMeshes_.push_back({l.firstVertex, l.vertexCount, l.firstIndex, l.indexCount});
   }
-  bucketInfo_ = gpu::uploadBuffer<gpu::CrowdBucketGpu>(ctx_, bucketInfo, kStorage);
+  bucketInfo_ = gpu::uploadBuffer<gpu::CrowdBucketGpu>(ctx_, bucketInfo, kStorage | kTexels);
   if (options_.impostors) {
     atlas_ = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx_, crowd));
     // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
-    impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage);
+    impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage | kTexels);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kTexels);
     impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kTexels);
     // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
@@ -285,7 +286,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
       for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) quads.push_back(4 * q + k);
     quadIndices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, quads, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   } else {
-    impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage, MemoryDomain::kDevice);
+    impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage | kTexels, MemoryDomain::kDevice);
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
   }
   skinnedCapacity_ = skinnedVertexCapacity(instanceCount_, options_);
@@ -312,7 +313,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   instances_ = gpu::uploadBuffer<gpu::InstanceGpu>(ctx_, instances, kStorage | kTexels);
 
   const std::vector<gpu::InstanceStateGpu> states(capacity, gpu::InstanceStateGpu{});
-  states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  states_ = gpu::uploadBuffer<gpu::InstanceStateGpu>(ctx_, states, kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   stencils_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::StencilGpu),
                      kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   impostorQuads_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::ImpostorQuadGpu),
@@ -341,7 +342,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   slots_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(gpu::CrowdSlotGpu),
                   kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   blendList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
-  visibleList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage, MemoryDomain::kDevice);
+  visibleList_ = Buffer(ctx_, VkDeviceSize{capacity} * sizeof(std::uint32_t), kStorage | kTexels, MemoryDomain::kDevice);
   skinned_ = Buffer(ctx_, std::max<VkDeviceSize>(skinnedCapacity_, 1) * sizeof(gpu::CrowdSkinnedGpu),
                     kStorage | kTexels | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryDomain::kDevice);
   counters_ = Buffer(ctx_, sizeof(gpu::CrowdCountersGpu),
@@ -368,6 +369,12 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.slotsUint = gpu::createTexelView(dev, slots_, kUints);
   texels_.skinned = gpu::createTexelView(dev, skinned_, kFloats);
   texels_.drawList = gpu::createTexelView(dev, drawList_, VK_FORMAT_R32G32_UINT);
+  // What culling and the map pass read of the states, the visible list and the per-bucket and
+  // per-archetype tables (their own writes go through the storage buffers).
+  texels_.statesUint = gpu::createTexelView(dev, states_, kUints);
+  texels_.visibleUint = gpu::createTexelView(dev, visibleList_, VK_FORMAT_R32_UINT);
+  texels_.bucketInfoUint = gpu::createTexelView(dev, bucketInfo_, kUints);
+  texels_.impostorsUint = gpu::createTexelView(dev, impostorInfo_, kUints);
   if (atlas_) {
     texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
     texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
@@ -396,7 +403,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {5, kTexelBuffer, kCs}, {6, kTexelBuffer, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
            {15, kTexelBuffer, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs},
-           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs}},
+           {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
+           {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map pass reads and writes what culling's set holds: the same layout, the same sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
@@ -546,7 +554,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
         .texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
-        .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).write(dev);
+        .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).texelsAt(23, texels_.statesUint)
+        .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
+        .write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
@@ -633,7 +643,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT,
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   vkCmdUpdateBuffer(cb, buckets_.handle(), 0, bucketTemplate_.size() * sizeof(gpu::DrawCommandGpu),
                     bucketTemplate_.data());
   gpu::CrowdCountersGpu reset{};
@@ -652,11 +662,11 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
   vkCmdDispatch(cb, (instanceCount_ + VANTAGE_CROWD_GROUP_SIZE - 1) / VANTAGE_CROWD_GROUP_SIZE, 1, 1);
   // The visible list and its count are complete before the map pass is sized by them and reads
-  // them.
+  // them (the list as texels), and culling's state writes before the map pass reads the states.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, map_);
   vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
   stamp(cb, timestamps_, 5 * slot + 1);

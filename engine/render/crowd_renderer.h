@@ -218,6 +218,7 @@ class CrowdRenderer {
     VkBufferView drawList, quads, quadsUint, tiles;
     VkBufferView vertices, verticesUint, palettes;  // the mesh draws' (crowd.vert)
     VkBufferView slotsUint, skinned;                // after compute skinning (crowd_skinned.vert)
+    VkBufferView statesUint, visibleUint, bucketInfoUint, impostorsUint;  // culling and the map pass
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light
