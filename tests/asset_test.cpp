@@ -351,7 +351,7 @@ TEST_F(TempDirTest, ExternalBufferInsideTheFolderLoads) {
 
 // A texture may be at most 8192 texels a side: a larger one is dropped, with a warning, before it
 // is decoded (a small PNG of one colour can declare 1 GB of texels). Images one row tall here.
-TEST_F(TempDirTest, TextureWiderThan8192TexelsIsIgnoredUndecoded) {
+TEST_F(TempDirTest, TextureWiderThan8192TexelsIsDropped) {
   for (const int width : {8192, 8193}) {
     writeExternalTriangle(dir_, "tri.bin", true);
     const std::vector<std::uint8_t> row(std::size_t(width) * 4, 200);

@@ -59,7 +59,7 @@ struct ExternalDevice {
   VkQueue queue = VK_NULL_HANDLE;
   std::uint32_t queueFamily = 0;
   // The chain `device` was created with (VkDeviceCreateInfo::pNext): it must enable what
-  // DeviceFeatures requires; its optional features decide what Vantage uses.
+  // DeviceFeatures requires; without large points far characters stay quads.
   const VkPhysicalDeviceFeatures2* enabledFeatures = nullptr;
   std::string pipelineCachePath;  // as ContextOptions::pipelineCachePath
 };

@@ -499,11 +499,12 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
   // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
   // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
-  // (allocated when first used).
+  // (allocated when first used). Texel buffers, from the layouts above: cull 14, blend 3, draw 5,
+  // skinned draw 3, impostor 4, the three again from the light 12, the naive draw set 5.
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 38 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
                                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 42 * framesInFlight}};
+                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 46 * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 11 * framesInFlight;
   pci.poolSizeCount = 4;

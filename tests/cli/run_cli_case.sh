@@ -55,7 +55,11 @@ case $case_name in
   character_not_png)
     expect 2 '' "" -- render "$fig" --out "$work/new/x.mp4"
     grep -q 'renders one PNG' "$err" || fail "no message about the PNG output"
-    [ ! -e "$work/new" ] || fail "a folder was made for a refused output" ;;
+    [ ! -e "$work/new" ] || fail "a folder was made for a refused output"
+    # A bad flag is refused before the output's folder is made too, for scenes as for characters.
+    expect 2 '' "" -- render "$fig" --out "$work/new/x.png" --size 12xfoo
+    expect 2 '' "" -- render "$(dirname "$assets")/mexican_wave/scene.json" --out "$work/new/x.png" --frames 0
+    [ ! -e "$work/new" ] || fail "a folder was made for a refused command" ;;
   unknown_option) expect 2 '' "" -- render "$fig" --out "$work/x.png" --frobnicate ;;
   unknown_clip) expect 1 'no clip' "$fig" -- render "$fig" --out "$work/x.png" --clip Dance ;;
   pose_json)

@@ -178,8 +178,6 @@ int runRender(int argc, char** argv) {
   const bool scene = looksLikeScene(args->positional[0]);
   if (!scene && (out->size() < 5 || out->compare(out->size() - 4, 4, ".png") != 0))
     return usageError("render", "--out " + *out + ": a character or view space renders one PNG (NAME.png)");
-  // Its folder made before the work (a folder named as the output is made by the scene's sink).
-  if (auto st = makeParentFolder(*out); !st) return inputError(st.error());
   if (scene) {  // a crowd scene: frames along its camera path
     auto ctx = makeContext(*args, false);
     if (!ctx) return inputError(ctx.error());
@@ -201,6 +199,8 @@ int runRender(int argc, char** argv) {
   for (const char* flag : {"--camera", "--look-at"})
     if (auto v = args->get(flag); v && !parseVec3(flag, *v))
       return usageError("render", parseVec3(flag, *v).error().message);
+  // The output's folder made before the work, once the flags are known good.
+  if (auto st = makeParentFolder(*out); !st) return inputError(st.error());
 
   std::optional<Character> character;
   std::optional<LoadedViewSpace> viewSpace;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <sys/wait.h>
+
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
@@ -80,9 +82,11 @@ class FrameSink {
   }
   Status close() {
     if (!pipe_) return Ok{};
-    const int rc = pclose(pipe_);
+    const int rc = pclose(pipe_);  // a wait status
     pipe_ = nullptr;
-    return rc == 0 ? Status(Ok{}) : Status(Error{"ffmpeg failed (exit " + std::to_string(rc) + ")"});
+    if (rc == 0) return Ok{};
+    return Error{WIFEXITED(rc) ? "ffmpeg failed (exit " + std::to_string(WEXITSTATUS(rc)) + ")"
+                               : "ffmpeg failed (status " + std::to_string(rc) + ")"};
   }
   const std::string& statsPath() const { return statsPath_; }
 
@@ -128,6 +132,10 @@ int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, c
   if (FrameSink::singlePng(out) && frames != 1)
     return std::fprintf(stderr, "vantage render: --out %s holds one frame; %u frames need a numbered "
                         "pattern (frame_%%04d.png), a folder or an .mp4\n", out.c_str(), frames), kExitUsage;
+  // The output's folder made before the work, once the flags are known good (a folder named as
+  // the output is made by the sink).
+  if (auto st = makeParentFolder(out); !st)
+    return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
   auto sink = FrameSink::open(out, extent.width, extent.height, scene.fps);
   if (!sink) return std::fprintf(stderr, "error: %s\n", sink.error().message.c_str()), kExitBadInput;
 
