@@ -7,10 +7,12 @@
 
 layout(std140, set = 0, binding = 2) uniform Frame { FrameUniforms frame; };
 layout(std430, set = 0, binding = 3) readonly buffer Materials { MaterialGpu materials[]; };
-layout(set = 0, binding = 4) uniform sampler2D textures[VANTAGE_MAX_TEXTURES];
+// The draw's material's texture: one per descriptor set (render/character_renderer.cpp).
+layout(set = 0, binding = 4) uniform sampler2D baseColorTexture;
 
 layout(push_constant) uniform Push { DrawPush push; };
-// Untextured materials get their own pipeline: on lavapipe even a skipped texture fetch costs.
+// Untextured materials get their own pipeline (with the white texture bound): on lavapipe even a
+// skipped texture fetch costs.
 layout(constant_id = 1) const bool kTextured = true;
 
 layout(location = 0) in vec3 inWorldPos;
@@ -21,7 +23,7 @@ layout(location = 0) out vec4 outColor;
 void main() {
   const MaterialGpu material = materials[push.material.x];
   vec4 base = material.baseColor;
-  if (kTextured && material.texture.x != VANTAGE_NONE) base *= texture(textures[material.texture.x], inUv);
+  if (kTextured) base *= texture(baseColorTexture, inUv);
 
   vec3 n = normalize(inNormal);
   const vec3 toCamera = normalize(frame.cameraPosition.xyz - inWorldPos);

@@ -70,14 +70,14 @@ void CharacterRenderer::uploadStatic(const Character& c) {
                                    in.joints.z | (std::uint32_t{in.joints.w} << 16), p, 0u);
       uvs[v] = in.uv;
     }
-    if (src.lod == 0) draws_.push_back({src.firstIndex, src.indexCount, src.material, false});
+    if (src.lod == 0) draws_.push_back({src.firstIndex, src.indexCount, src.material, 0});
   }
   std::vector<gpu::MorphDeltaGpu> deltas(c.morphDeltas.size());
   for (std::size_t i = 0; i < deltas.size(); ++i)
     deltas[i] = {glm::vec4(c.morphDeltas[i].position, 0.0f),
                  glm::vec4(c.morphDeltas[i].normal, 0.0f)};
 
-  // Textures: slot 0 is white; images beyond the array's capacity fall back to it.
+  // Textures: 0 is white (untextured draws bind it); images beyond VANTAGE_MAX_TEXTURES fall back to it.
   const std::uint8_t white[4] = {255, 255, 255, 255};
   textures_.push_back(gpu::uploadImageRgba8(ctx_, 1, 1, white));
   for (const Image& img : c.images) {
@@ -96,7 +96,8 @@ void CharacterRenderer::uploadStatic(const Character& c) {
     materials[i].texture = glm::uvec4(textured ? m.baseColorImage + 1 : VANTAGE_NONE, 0, 0, 0);
   }
   if (c.materials.empty()) materials[0] = {glm::vec4(0.8f), glm::uvec4(VANTAGE_NONE, 0, 0, 0)};
-  for (Draw& d : draws_) d.textured = materials[d.material].texture.x != VANTAGE_NONE;
+  for (Draw& d : draws_)
+    d.texture = materials[d.material].texture.x != VANTAGE_NONE ? materials[d.material].texture.x : 0u;
 
   constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   vertices_ = gpu::uploadBuffer<gpu::SkinVertex>(ctx_, verts, kStorage);
@@ -134,7 +135,7 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
             {1, kSsbo, kVs},
             {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVs | kFs},
             {3, kSsbo, kFs},
-            {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs, VANTAGE_MAX_TEXTURES}});
+            {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
   draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, sizeof(gpu::DrawPush), kVs | kFs);
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::mesh_vert;
@@ -152,12 +153,15 @@ void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthForm
 
 void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
+  // Per slot: the skin set (6 storage buffers) and a draw set per texture (3 storage buffers, the
+  // frame's uniforms, the texture).
+  const auto textures = static_cast<std::uint32_t>(textures_.size());
   const VkDescriptorPoolSize sizes[] = {
-      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * framesInFlight},
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, framesInFlight},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VANTAGE_MAX_TEXTURES * framesInFlight}};
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, (6 + 3 * textures) * framesInFlight},
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, textures * framesInFlight},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textures * framesInFlight}};
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 2 * framesInFlight;
+  pci.maxSets = (1 + textures) * framesInFlight;
   pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
@@ -176,7 +180,7 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
                        MemoryDomain::kDevice);
 
     s.skinSet = gpu::allocateSet(dev, pool_, skin_.setLayout);
-    s.drawSet = gpu::allocateSet(dev, pool_, draw_.setLayout);
+    for (std::uint32_t t = 0; t < textures; ++t) s.drawSets.push_back(gpu::allocateSet(dev, pool_, draw_.setLayout));
 
     const VkDescriptorBufferInfo skinBuffers[] = {
         {vertices_.handle(), 0, VK_WHOLE_SIZE},   {s.palette.handle(), 0, VK_WHOLE_SIZE},
@@ -186,10 +190,8 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
                                                   {uvs_.handle(), 0, VK_WHOLE_SIZE},
                                                   {s.frame.handle(), 0, VK_WHOLE_SIZE},
                                                   {materials_.handle(), 0, VK_WHOLE_SIZE}};
-    VkDescriptorImageInfo images[VANTAGE_MAX_TEXTURES];
-    for (std::uint32_t i = 0; i < VANTAGE_MAX_TEXTURES; ++i)
-      images[i] = {sampler_, textures_[i < textures_.size() ? i : 0].view(),
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    std::vector<VkDescriptorImageInfo> images;
+    for (const gpu::Image& t : textures_) images.push_back({sampler_, t.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 
     std::vector<VkWriteDescriptorSet> writes;
     for (std::uint32_t b = 0; b < 6; ++b) {
@@ -201,23 +203,25 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
       w.pBufferInfo = &skinBuffers[b];
       writes.push_back(w);
     }
-    for (std::uint32_t b = 0; b < 4; ++b) {
+    for (std::uint32_t t = 0; t < textures; ++t) {
+      for (std::uint32_t b = 0; b < 4; ++b) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = s.drawSets[t];
+        w.dstBinding = b;
+        w.descriptorCount = 1;
+        w.descriptorType =
+            b == 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        w.pBufferInfo = &drawBuffers[b];
+        writes.push_back(w);
+      }
       VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      w.dstSet = s.drawSet;
-      w.dstBinding = b;
+      w.dstSet = s.drawSets[t];
+      w.dstBinding = 4;
       w.descriptorCount = 1;
-      w.descriptorType =
-          b == 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      w.pBufferInfo = &drawBuffers[b];
+      w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w.pImageInfo = &images[t];
       writes.push_back(w);
     }
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = s.drawSet;
-    w.dstBinding = 4;
-    w.descriptorCount = VANTAGE_MAX_TEXTURES;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    w.pImageInfo = images;
-    writes.push_back(w);
     vkUpdateDescriptorSets(dev, static_cast<std::uint32_t>(writes.size()), writes.data(), 0,
                            nullptr);
   }
@@ -256,14 +260,16 @@ void CharacterRenderer::recordSkin(VkCommandBuffer cb, std::uint32_t slot) {
 void CharacterRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot,
                                    const glm::mat4& placement) {
   Slot& s = slots_[slot];
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1, &s.drawSet, 0,
-                          nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   VkPipeline bound = VK_NULL_HANDLE;
+  VkDescriptorSet boundSet = VK_NULL_HANDLE;
   for (const Draw& d : draws_) {
     if (d.indexCount == 0) continue;
-    const VkPipeline pipeline = d.textured ? draw_.pipeline : untextured_;
+    const VkPipeline pipeline = d.texture != 0 ? draw_.pipeline : untextured_;
     if (pipeline != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
+    if (s.drawSets[d.texture] != boundSet)
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1,
+                              &(boundSet = s.drawSets[d.texture]), 0, nullptr);
     gpu::DrawPush push{};
     push.model = placement;
     push.material = glm::uvec4(d.material, 0, 0, 0);

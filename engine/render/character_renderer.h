@@ -55,7 +55,9 @@ class CharacterRenderer {
     gpu::Buffer frame;
     gpu::Buffer skinned;
     VkDescriptorSet skinSet = VK_NULL_HANDLE;
-    VkDescriptorSet drawSet = VK_NULL_HANDLE;
+    // One per texture (textures_), the same but for the sampled image: a draw binds its
+    // material's (arrays of samplers indexed by a variable need a feature lavapipe lacks).
+    std::vector<VkDescriptorSet> drawSets;
   };
   void uploadStatic(const Character& character);
   void createPipelines(VkFormat colorFormat, VkFormat depthFormat);
@@ -67,7 +69,7 @@ class CharacterRenderer {
   std::uint32_t morphWeightCount_ = 0;
   struct Draw {
     std::uint32_t firstIndex, indexCount, material;
-    bool textured;
+    std::uint32_t texture;  // into textures_ (0: white, untextured)
   };
   std::vector<Draw> draws_;
   gpu::Buffer vertices_, uvs_, indices_, primitives_, deltas_, materials_;

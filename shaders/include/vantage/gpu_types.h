@@ -28,7 +28,8 @@ using uint = std::uint32_t;
 // Sentinel for "no texture" / "no morph targets".
 #define VANTAGE_NONE 0xFFFFFFFFu
 
-// Size of the texture array bound to mesh.frag (materials index into it).
+// Textures a character renderer holds, the white one included (one descriptor set per slot each:
+// render/character_renderer.cpp).
 #define VANTAGE_MAX_TEXTURES 16
 
 // One bind-pose vertex, input of skin.comp.
