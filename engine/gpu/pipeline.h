@@ -82,6 +82,7 @@ struct DescriptorWriter {
 struct PipelineSet {
   VkDevice device = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  std::vector<Binding> bindings;  // what setLayout holds: descriptor pools are sized from them
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
   void destroy();

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <utility>
 
 #include "gpu/check.h"
 #include "render/impostor_atlas.h"
@@ -394,7 +396,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   auto compute = [&](gpu::PipelineSet& p, std::initializer_list<gpu::Binding> bindings,
                      std::uint32_t push, std::span<const std::uint32_t> spirv, bool used = true) {
     p.device = dev;
-    p.setLayout = gpu::createSetLayout(dev, bindings);
+    p.bindings.assign(bindings.begin(), bindings.end());
+    p.setLayout = gpu::createSetLayout(dev, p.bindings);
     p.layout = gpu::createPipelineLayout(dev, p.setLayout, push, kCs);
     if (used) p.pipeline = gpu::createComputePipeline(dev, p.layout, spirv, ctx_.pipelineCache());
   };
@@ -427,12 +430,13 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   // Binding 10, the shadow map, exists only with shadow maps (lavapipe reads every image
   // descriptor of a bound set: none may stay unwritten).
-  auto withShadowMap = [&](std::vector<gpu::Binding> bindings) {
+  auto withShadowMap = [&](gpu::PipelineSet& p, std::vector<gpu::Binding> bindings) {
     if (shadows()) bindings.push_back({10, kSampler, kFs});
-    return gpu::createSetLayout(dev, bindings);
+    p.bindings = std::move(bindings);
+    p.setLayout = gpu::createSetLayout(dev, p.bindings);
   };
-  draw_.setLayout = withShadowMap({{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs},
-                                   {3, kTexelBuffer, kVs}, {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}});
+  withShadowMap(draw_, {{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs},
+                        {3, kTexelBuffer, kVs}, {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}});
   draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, 0, 0);
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::crowd_vert;
@@ -454,8 +458,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   }
 
   drawSkinned_.device = dev;
-  drawSkinned_.setLayout = withShadowMap(
-      {{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kTexelBuffer, kVs}});
+  withShadowMap(drawSkinned_,
+                {{0, kUbo, kVs | kFs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kTexelBuffer, kVs}});
   drawSkinned_.layout = gpu::createPipelineLayout(dev, drawSkinned_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_skinned_vert;
   desc.vertexSpecialization = nullptr;
@@ -463,9 +467,9 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   if (computeSkinning) drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 
   impostor_.device = dev;
-  impostor_.setLayout = gpu::createSetLayout(
-      dev, {{0, kUbo, kVs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kSampler, kVs | kFs},
-            {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}});
+  impostor_.bindings = {{0, kUbo, kVs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kSampler, kVs | kFs},
+                        {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}};
+  impostor_.setLayout = gpu::createSetLayout(dev, impostor_.bindings);
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
   desc.fragment = shaders::crowd_impostor_frag;
@@ -497,18 +501,27 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
 
 void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
-  // Per slot: seven sets (cull, finalize, blend, draw, skin, skinned draw, impostor), three more
-  // with shadow maps (the graphics sets seen from the light), plus the naive baseline's draw set
-  // (allocated when first used). Texel buffers, from the layouts above: cull 14, blend 3, draw 5,
-  // skinned draw 3, impostor 4, the three again from the light 12, the naive draw set 5.
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 38 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 11 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6 * framesInFlight},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 46 * framesInFlight}};
+  // Per slot: the cull, finalize, blend and skin sets; the draw, skinned-draw and impostor (with an
+  // atlas) sets, again seen from the light with shadow maps; the naive baseline's draw set
+  // (allocated when first used). The pool holds what their layouts hold (lavapipe would not say
+  // if it held less: it does not enforce pool sizes).
+  const std::uint32_t views = shadows() ? 2 : 1;
+  const std::pair<const gpu::PipelineSet*, std::uint32_t> perSlot[] = {
+      {&cull_, 1}, {&finalize_, 1}, {&blend_, 1}, {&skin_, 1},
+      {&draw_, views + 1}, {&drawSkinned_, views}, {&impostor_, atlas_ ? views : 0}};
+  std::map<VkDescriptorType, std::uint32_t> counts;
+  std::uint32_t sets = 0;
+  for (const auto& [p, n] : perSlot) {
+    sets += n;
+    if (n != 0)  // a pool size may not be zero
+      for (const gpu::Binding& b : p->bindings) counts[b.type] += b.count * n;
+  }
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (const auto& [type, count] : counts) sizes.push_back({type, count * framesInFlight});
   VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 11 * framesInFlight;
-  pci.poolSizeCount = 4;
-  pci.pPoolSizes = sizes;
+  pci.maxSets = sets * framesInFlight;
+  pci.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+  pci.pPoolSizes = sizes.data();
   VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
   auto allocate = [&](VkDescriptorSetLayout layout) { return gpu::allocateSet(dev, pool_, layout); };
   // The draw, skinned-draw and impostor sets reading `frame` (the camera's or the light's);
