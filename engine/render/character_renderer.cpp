@@ -88,16 +88,15 @@ void CharacterRenderer::uploadStatic(const Character& c) {
     }
     textures_.push_back(gpu::uploadImageRgba8(ctx_, img.width, img.height, img.rgba8));
   }
-  std::vector<gpu::MaterialGpu> materials(std::max<std::size_t>(c.materials.size(), 1));
+  // Per material its base colour, and the texture its draws bind (0: white, untextured).
+  std::vector<gpu::MaterialGpu> materials(std::max<std::size_t>(c.materials.size(), 1), {glm::vec4(0.8f)});
+  std::vector<std::uint32_t> texture(materials.size(), 0);
   for (std::size_t i = 0; i < c.materials.size(); ++i) {
     const Material& m = c.materials[i];
     materials[i].baseColor = m.baseColorFactor;
-    const bool textured = m.baseColorImage != kNoIndex && m.baseColorImage + 1 < textures_.size();
-    materials[i].texture = glm::uvec4(textured ? m.baseColorImage + 1 : VANTAGE_NONE, 0, 0, 0);
+    if (m.baseColorImage != kNoIndex && m.baseColorImage + 1 < textures_.size()) texture[i] = m.baseColorImage + 1;
   }
-  if (c.materials.empty()) materials[0] = {glm::vec4(0.8f), glm::uvec4(VANTAGE_NONE, 0, 0, 0)};
-  for (Draw& d : draws_)
-    d.texture = materials[d.material].texture.x != VANTAGE_NONE ? materials[d.material].texture.x : 0u;
+  for (Draw& d : draws_) d.texture = texture[d.material];
 
   constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   vertices_ = gpu::uploadBuffer<gpu::SkinVertex>(ctx_, verts, kStorage);

@@ -69,11 +69,11 @@ struct MorphDeltaGpu {
 };
 VANTAGE_CHECK_LAYOUT(MorphDeltaGpu, 32);
 
+// The texture is the draw's descriptor set's (render/character_renderer.cpp), not in here.
 struct MaterialGpu {
   vec4 baseColor;  // linear RGBA factor
-  uvec4 texture;   // x = index into the texture array or VANTAGE_NONE
 };
-VANTAGE_CHECK_LAYOUT(MaterialGpu, 32);
+VANTAGE_CHECK_LAYOUT(MaterialGpu, 16);
 
 // Per-frame constants of the draw pass (uniform buffer, std140-compatible by construction).
 struct FrameUniforms {
