@@ -177,6 +177,16 @@ std::vector<std::uint32_t> graphicsComputeFamilies(VkPhysicalDevice physical) {
   return out;
 }
 
+// What a physical device offers, in the chain of structs Vantage reads (features -> 1.2 -> 1.3).
+struct OfferedFeatures {
+  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
+  explicit OfferedFeatures(VkPhysicalDevice physical) { vkGetPhysicalDeviceFeatures2(physical, &features); }
+  OfferedFeatures(const OfferedFeatures&) = delete;  // the chain points into this object
+  OfferedFeatures& operator=(const OfferedFeatures&) = delete;
+};
+
 // The struct of type `sType` in a pNext chain, or null.
 template <class T>
 const T* findInChain(const void* next, VkStructureType sType) {
@@ -227,24 +237,20 @@ Status checkRequirements(VkPhysicalDevice physical, const DeviceInfo& info,
 }  // namespace
 
 DeviceFeatures::DeviceFeatures(VkPhysicalDevice physical) {
-  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                          &have13};
-  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
-  vkGetPhysicalDeviceFeatures2(physical, &have);
+  const OfferedFeatures have(physical);
   features.pNext = &vulkan12;
   vulkan12.pNext = &vulkan13;
   vulkan13.dynamicRendering = VK_TRUE;
   vulkan13.synchronization2 = VK_TRUE;
   vulkan13.maintenance4 = VK_TRUE;  // required by 1.3; glslang emits LocalSizeId for vulkan1.3
   vulkan12.drawIndirectCount = VK_TRUE;
-  vulkan12.scalarBlockLayout = have12.scalarBlockLayout;
+  vulkan12.scalarBlockLayout = have.v12.scalarBlockLayout;
   VkPhysicalDeviceFeatures& f = features.features;
-  f.shaderSampledImageArrayDynamicIndexing = have.features.shaderSampledImageArrayDynamicIndexing;
+  f.shaderSampledImageArrayDynamicIndexing = have.features.features.shaderSampledImageArrayDynamicIndexing;
   f.multiDrawIndirect = VK_TRUE;  // one indirect-count draw covers every (archetype, LOD) bucket
   f.drawIndirectFirstInstance = VK_TRUE;  // each bucket starts at its own firstInstance
-  f.samplerAnisotropy = have.features.samplerAnisotropy;
-  f.largePoints = have.features.largePoints;  // far characters as point sprites
+  f.samplerAnisotropy = have.features.features.samplerAnisotropy;
+  f.largePoints = have.features.features.largePoints;  // far characters as point sprites
 }
 
 Result<std::vector<std::string>> listDevices() {
@@ -363,12 +369,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   if (families.empty()) return Error{ctx->info_.name + ": no graphics+compute queue"};
   ctx->queueFamily_ = families.front();
 
-  VkPhysicalDeviceVulkan13Features have13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                          &have13};
-  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &have12};
-  vkGetPhysicalDeviceFeatures2(ctx->physical_, &have);
-  VANTAGE_RETURN_IF_ERROR(checkRequirements(ctx->physical_, ctx->info_, have, "lacks"));
+  VANTAGE_RETURN_IF_ERROR(
+      checkRequirements(ctx->physical_, ctx->info_, OfferedFeatures(ctx->physical_).features, "lacks"));
   const DeviceFeatures use(ctx->physical_);
 
   const float priority = 1.0f;
