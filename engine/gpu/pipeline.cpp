@@ -144,6 +144,12 @@ DescriptorWriter& DescriptorWriter::buffer(const Buffer& b, VkDescriptorType typ
   return *this;
 }
 
+DescriptorWriter& DescriptorWriter::ssboAt(std::uint32_t binding, const Buffer& b) {
+  buffers.push_back({b.handle(), 0, VK_WHOLE_SIZE});
+  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers.size() - 1});
+  return *this;
+}
+
 DescriptorWriter& DescriptorWriter::sampled(VkSampler sampler, VkImageView view) {
   return sampledAt(bindings.empty() ? 0 : bindings.back().binding + 1, sampler, view,
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);

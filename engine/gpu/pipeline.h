@@ -70,6 +70,7 @@ struct DescriptorWriter {
   DescriptorWriter& ubo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER); }
   DescriptorWriter& ssbo(const Buffer& b) { return buffer(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER); }
   DescriptorWriter& buffer(const Buffer& b, VkDescriptorType type);
+  DescriptorWriter& ssboAt(std::uint32_t binding, const Buffer& b);  // the next ones follow it
   DescriptorWriter& sampled(VkSampler sampler, VkImageView view);  // shader-read-only layout
   DescriptorWriter& sampledAt(std::uint32_t binding, VkSampler sampler, VkImageView view,
                               VkImageLayout layout);

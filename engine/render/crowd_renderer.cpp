@@ -273,7 +273,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
-    impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kStorage | kTexels);
+    impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kTexels);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kTexels);
     impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kTexels);
     // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
@@ -288,7 +288,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
       for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) quads.push_back(4 * q + k);
     quadIndices_ = gpu::uploadBuffer<std::uint32_t>(ctx_, quads, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   } else {
-    impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kStorage | kTexels, MemoryDomain::kDevice);
+    impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
   }
   skinnedCapacity_ = skinnedVertexCapacity(instanceCount_, options_);
@@ -404,8 +404,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   compute(cull_,
           {{0, kUbo, kCs}, {1, kTexelBuffer, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
            {5, kTexelBuffer, kCs}, {6, kTexelBuffer, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs},
-           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {12, kSsbo, kCs}, {13, kSsbo, kCs}, {14, kSsbo, kCs},
-           {15, kTexelBuffer, kCs}, {16, kSsbo, kCs}, {17, kSsbo, kCs}, {18, kSsbo, kCs},
+           {10, kSsbo, kCs}, {11, kSsbo, kCs}, {13, kSsbo, kCs}, {15, kTexelBuffer, kCs}, {16, kSsbo, kCs},
+           {17, kSsbo, kCs}, {18, kSsbo, kCs},
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
            {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
@@ -565,8 +565,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     gpu::DescriptorWriter{s.cull}.ubo(frame).texelsAt(1, texels_.archetypesUint).texelsAt(2, texels_.keyViews)
         .texelsAt(3, texels_.stationsUint).ssbo(hull_)
         .texelsAt(5, texels_.waveSamples).texelsAt(6, texels_.instances).ssbo(states_).ssbo(stencils_)
-        .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssbo(bucketInfo_).ssbo(slots_).ssbo(impostorInfo_)
-        .texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
+        .ssbo(buckets_).ssbo(drawList_).ssbo(counters_).ssboAt(13, slots_).texelsAt(15, texels_.impostorRows).ssbo(impostorQuads_).ssbo(blendList_).ssbo(visibleList_)
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
         .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).texelsAt(23, texels_.statesUint)
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
