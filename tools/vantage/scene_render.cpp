@@ -52,7 +52,7 @@ class FrameSink {
       std::signal(SIGPIPE, SIG_IGN);
       s->pipe_ = popen(cmd.c_str(), "w");
       if (!s->pipe_) return Error{out + ": cannot start ffmpeg (install ffmpeg)"};
-      s->pattern_ = out;  // for errors
+      s->movie_ = out;
       s->statsPath_ = out + ".stats.json";
     } else if (out.find('%') != std::string::npos) {
       s->pattern_ = out;
@@ -73,7 +73,7 @@ class FrameSink {
   Status write(std::uint32_t index, const std::vector<std::uint8_t>& rgba) {
     if (pipe_) {
       if (std::fwrite(rgba.data(), 1, rgba.size(), pipe_) != rgba.size())
-        return Error{pattern_ + ": ffmpeg stopped accepting frames"};
+        return Error{movie_ + ": ffmpeg stopped accepting frames"};
       return Ok{};
     }
     char name[4096];
@@ -92,6 +92,7 @@ class FrameSink {
 
  private:
   FILE* pipe_ = nullptr;
+  std::string movie_;  // the MP4 ffmpeg writes
   std::string pattern_, statsPath_;
   std::uint32_t width_ = 0, height_ = 0;
 };
