@@ -33,13 +33,9 @@ void main() {
   vec2 lo, hi;
   impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
   // The square around the part of the frame the tile covers.
-  const vec3 center = impostorPoint(q, right, 0.5 * (rect.xy + rect.zw));
-  const vec2 size = (rect.zw - rect.xy) * q.size.xy;  // world
-  const vec4 c = frame.viewProj * vec4(center, 1.0);
-  const vec4 r = frame.viewProj * vec4(center + 0.5 * size.x * right, 1.0);
-  const vec4 t = frame.viewProj * vec4(center + vec3(0.0, 0.5 * size.y, 0.0), 1.0);
-  const vec2 pixels = 0.5 * frame.viewport.xy;  // NDC -> pixels
-  const vec2 halfSize = vec2(length((r.xy / r.w - c.xy / c.w) * pixels), length((t.xy / t.w - c.xy / c.w) * pixels));
+  vec4 c;
+  vec2 halfSize;
+  impostorSprite(q, rect, right, c, halfSize);
   const float side = 2.0 * max(halfSize.x, halfSize.y) + 1.0;  // a pixel more: no gaps at the edges
   gl_PointSize = side;
   outScale = vec2(side) / max(2.0 * halfSize, vec2(1e-3));

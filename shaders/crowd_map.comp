@@ -40,6 +40,8 @@ layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
+layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
+layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
@@ -50,25 +52,37 @@ mat4 instanceMatrix(uint index, int first) {
 #include "vantage/srgb.glsl"
 #include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
+#include "vantage/impostor_sprite.glsl"
 
 // A far character's frame on screen: the side of its square in pixels (twice the height its top
 // half spans, a pixel spare; +inf where the frame's centre or top lies behind the camera), which
 // the shadow pass compares with its smallest caster (ImpostorQuadGpu.size.z); and whether it is
-// drawn as one point sprite (crowd_impostor_point.vert): at most lodPixels.w tall with its square
-// wholly in view, as a point outside the view is dropped whole (one crossing the view's edge stays
-// a quad). The point's square, around the tile's covered part (any tile), lies within the frame's
-// square of side width + height, itself within the margin below (the frame's larger side on each
-// side of the centre).
-float impostorPixels(ImpostorQuadGpu q, out bool point) {
+// drawn as one sprite (a point or a line: FarSpriteClassGpu): at most lodPixels.w tall with its
+// square wholly in view, as a point outside the view is dropped whole (one crossing the view's
+// edge stays a quad). The sprite's square, around the tile's covered part (any tile), lies within
+// the frame's square of side width + height, itself within the margin below (the frame's larger
+// side on each side of the centre).
+float impostorPixels(ImpostorQuadGpu q, out bool sprite) {
   const vec4 c = frame.viewProj * vec4(q.center.xyz, 1.0);
-  const float extent = max(q.size.x, q.size.y);  // the frame square's side (world): the point's at most
+  const float extent = max(q.size.x, q.size.y);  // the frame square's side (world): the sprite's at most
   const vec4 t = frame.viewProj * vec4(q.center.xyz + vec3(0.0, 0.5 * extent, 0.0), 1.0);
   const float side = 2.0 * abs(t.y / t.w - c.y / c.w) + 4.0 / frame.viewport.y;  // NDC (y), a pixel spare
   const vec2 margin = vec2(side * frame.viewport.y / frame.viewport.x, side);     // the whole side
   const bool inFront = c.w > 0.0 && t.w > 0.0;
   const float pixels = inFront ? side * 0.5 * frame.viewport.y : uintBitsToFloat(0x7f800000u);
-  point = inFront && pixels <= frame.lodPixels.w && all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
+  sprite = inFront && pixels <= frame.lodPixels.w && all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
   return pixels;
+}
+
+// A sprite's class (FarSpriteClassGpu): the narrowest line at least a pixel wider than the tile's
+// covered part on screen, as crowd_impostor_line.vert places it; the points' class if none is.
+uint spriteClass(ImpostorQuadGpu q) {
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
+  vec4 center;
+  vec2 halfSize;
+  impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
+  const float width = 2.0 * halfSize.x;  // class c: narrower than c + 1 (NaN: a point)
+  return width < float(frame.sprites.x) ? uint(width) : frame.sprites.x;
 }
 
 void main() {
@@ -94,7 +108,7 @@ void main() {
   states[index].info = uvec4(lod, slot, 1u, 0u);
 
   const bool impostor = lod == frame.options.x;
-  bool point = false;  // an impostor drawn as a point sprite
+  bool sprite = false;  // an impostor drawn as a sprite (a point or a line)
   float pixels = 0.0;  // an impostor's frame on screen (ImpostorQuadGpu.size.z)
   if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
     // Along the wave's path one pose usually holds from sample to sample (tabulated with them):
@@ -112,8 +126,12 @@ void main() {
     q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
-    pixels = impostorPixels(q, point);
+    pixels = impostorPixels(q, sprite);
     q.size.z = pixels;
+    if (sprite) {  // its sprite class and its rank there (crowd_place.comp lists it)
+      const uint c = spriteClass(q);
+      q.tile.zw = uvec2(c + 1u, atomicAdd(sprites[info.x * VANTAGE_SPRITE_CLASSES + c].count, 1u));
+    }
     quads[slot] = q;
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;
@@ -129,9 +147,7 @@ void main() {
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
-  if (point) {  // from the back of the bucket's list
-    const uint k = atomicAdd(buckets[bucket].firstIndex, 1u);
-    drawList[bucket * push.bucketCapacity + push.bucketCapacity - 1u - k] = uvec2(index, slot);
+  if (sprite) {  // listed by crowd_place.comp, once finalize has placed the classes
     // Those large enough to cast a shadow again, in the archetype's caster region, for the
     // shadow pass (the others' shadows fall a pixel or two beside them: CrowdRenderOptions).
     if (pixels >= push.shadowPixels) {

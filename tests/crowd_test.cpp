@@ -235,9 +235,9 @@ TEST_P(GpuCulling, ConservativeAgainstTheFrustum) {
   EXPECT_EQ(cpu, GetParam().visible);
   EXPECT_EQ(rb.counters.visible.x, GetParam().visible ? 1u : 0u);
   EXPECT_EQ(rb.states[0].info.y != VANTAGE_NONE, GetParam().visible);
-  // Empty buckets are dropped: one record (mesh, impostor quads or impostor points) when
-  // visible, none otherwise.
-  EXPECT_EQ(rb.counters.drawCount.x + rb.counters.drawCount.y + rb.counters.drawCount.z,
+  // Empty buckets are dropped: one record (mesh, impostor quads, points or lines) when visible,
+  // none otherwise.
+  EXPECT_EQ(rb.counters.drawCount.x + rb.counters.drawCount.y + rb.counters.drawCount.z + rb.lineDraws.size(),
             GetParam().visible ? 1u : 0u);
 }
 

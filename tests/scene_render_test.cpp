@@ -151,7 +151,7 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
       auto px = renderScene(*ctx_, renderer, v.cam);
       const auto rb = renderer.crowd().readBack();
       EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
-      EXPECT_EQ(rb.counters.drawCount.z, point ? 1u : 0u);  // point records
+      EXPECT_EQ(rb.counters.drawCount.z + rb.lineDraws.size(), point ? 1u : 0u);  // sprite records
       // The shadow pass's point records: the character's, if it is a point sprite that casts
       // (without shadows none).
       const bool casts = shadows && point && rb.impostorQuads[0].size.z >= shadowPixels;
@@ -289,47 +289,62 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
         << "camera at " << c.position.x << "," << c.position.y << "," << c.position.z;
 }
 
-TEST_F(SceneRender, FarCharactersAsPointSpritesLookAsQuadsDoEvenAtTheEdges) {
-  // Far characters a few pixels tall become point sprites; those whose square crosses the view's
-  // edge stay quads (a point whose centre leaves the view is dropped whole). From across the
-  // stadium, at the test's small size, most of the crowd is tiny, and the view cuts through it.
+TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
+  // Far characters a few pixels tall become sprites, points or wide lines (FarSpriteClassGpu);
+  // those whose square crosses the view's edge stay quads (a point whose centre leaves the view
+  // is dropped whole). From across the stadium, at the test's small size, most of the crowd is
+  // tiny, and the view cuts through it. Frames: quads only, points only, lines (the default).
   const StandView view;
   const Scene& scene = view.scene;
   GlobalCamera camera = scene.camera(0.0f);
   camera.position = {0.0f, 6.0f, 20.0f};
   camera.lookAt = {0.0f, 8.0f, -30.0f};
-  std::vector<std::uint8_t> frames[2];
-  std::uint32_t pointRecords[2];
-  for (int i = 0; i < 2; ++i) {
+  std::vector<std::uint8_t> frames[3];
+  std::size_t pointRecords[3], lineRecords[3];
+  for (int i = 0; i < 3; ++i) {
     render::SceneRenderOptions options = view.options;
-    options.crowd.pointSpritePixels = i == 0 ? 0.0f : render::CrowdRenderOptions{}.pointSpritePixels;
+    if (i == 0) options.crowd.pointSpritePixels = 0.0f;
+    options.crowd.lineSprites = i == 2;
     render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                    render::kDepthFormat, 1, options);
     renderScene(*ctx_, renderer, camera);  // the next frame's shadow map holds this camera's casters
     frames[i] = renderScene(*ctx_, renderer, camera);
-    pointRecords[i] = renderer.crowd().readBack().counters.drawCount.z;
+    const auto rb = renderer.crowd().readBack();
+    pointRecords[i] = rb.counters.drawCount.z;
+    lineRecords[i] = rb.lineDraws.size();
   }
-  EXPECT_EQ(pointRecords[0], 0u);
+  EXPECT_EQ(pointRecords[0] + lineRecords[0], 0u);
   EXPECT_GT(pointRecords[1], 0u);
-  // Filtering differs a little (a point's texels are sampled without the quad's perspective), so
+  EXPECT_EQ(lineRecords[1], 0u);
+  EXPECT_GT(lineRecords[2], 0u);
+  EXPECT_EQ(pointRecords[2], 0u);  // none here is wider than the widest line
+  // Filtering differs a little (a sprite's texels are sampled without the quad's perspective), so
   // compare coverage: pixels far apart in colour, over the frame and in its edge columns.
-  auto differs = [&](std::size_t x, std::size_t y) {
-    const std::size_t i = 4 * (y * kSize.width + x);
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(frames[0][i + c]) - int(frames[1][i + c])));
-    return worst > 40;
-  };
-  std::size_t all = 0, edges = 0;
-  for (std::size_t y = 0; y < kSize.height; ++y)
-    for (std::size_t x = 0; x < kSize.width; ++x) {
-      const bool d = differs(x, y);
-      all += d;
-      edges += d && (x < 3 || x + 3 >= kSize.width);
-    }
-  const double pixels = double(kSize.width) * kSize.height;
-  // Measured: 0.9 % of the frame, none of the edge columns (points dropped at the edges: 2.5 %).
-  EXPECT_LT(double(all) / pixels, 0.03);
-  EXPECT_LT(double(edges) / (6.0 * kSize.height), 0.01);
+  for (int v = 1; v < 3; ++v) {
+    SCOPED_TRACE(v == 1 ? "points" : "lines");
+    auto differs = [&](std::size_t x, std::size_t y) {
+      const std::size_t i = 4 * (y * kSize.width + x);
+      int worst = 0;
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(frames[0][i + c]) - int(frames[v][i + c])));
+      return worst > 40;
+    };
+    std::size_t all = 0, edges = 0;
+    for (std::size_t y = 0; y < kSize.height; ++y)
+      for (std::size_t x = 0; x < kSize.width; ++x) {
+        const bool d = differs(x, y);
+        all += d;
+        edges += d && (x < 3 || x + 3 >= kSize.width);
+      }
+    const double pixels = double(kSize.width) * kSize.height;
+    // Measured: 0.5 % of the frame for both, none of the edge columns (points dropped at the
+    // edges: 2.5 %).
+    EXPECT_LT(double(all) / pixels, 0.03);
+    EXPECT_LT(double(edges) / (6.0 * kSize.height), 0.01);
+  }
+  // Lines and points cut the same covered parts: nearly the same pixels.
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < frames[1].size(); ++i) same += frames[1][i] == frames[2][i];
+  EXPECT_GT(double(same) / double(frames[1].size()), 0.995);
 }
 
 TEST_F(SceneRender, ShadowMapIsRedrawnEveryOtherFrameWithItsCasters) {
@@ -537,7 +552,7 @@ TEST_F(SceneRender, AdoptingAcceptsThePromotedFeatureStructs) {
   v12.drawIndirectCount = VK_TRUE;
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
   features.features.multiDrawIndirect = features.features.drawIndirectFirstInstance = VK_TRUE;
-  features.features.largePoints = VK_TRUE;
+  features.features.largePoints = features.features.wideLines = VK_TRUE;
   HostDevice host(ctx_->info().name, &features);
   auto adopted = gpu::Context::adopt(host.external(&features));
   ASSERT_TRUE(adopted.ok()) << adopted.error().message;

@@ -251,6 +251,7 @@ DeviceFeatures::DeviceFeatures(VkPhysicalDevice physical) {
   f.drawIndirectFirstInstance = VK_TRUE;  // each bucket starts at its own firstInstance
   f.samplerAnisotropy = have.features.features.samplerAnisotropy;
   f.largePoints = have.features.features.largePoints;  // far characters as point sprites
+  f.wideLines = have.features.features.wideLines;  // and narrower ones as line sprites
 }
 
 Result<std::vector<std::string>> listDevices() {
@@ -410,8 +411,10 @@ Result<std::unique_ptr<Context>> Context::adopt(const ExternalDevice& d) {
                  " does not do both graphics and compute"};
   VANTAGE_RETURN_IF_ERROR(checkRequirements(ctx->physical_, ctx->info_, *d.enabledFeatures,
                                             "was not created with"));
-  // Far characters stay quads unless the host enabled large points.
+  // Far characters stay quads unless the host enabled large points, and no line sprites
+  // without wide lines.
   if (!d.enabledFeatures->features.largePoints) ctx->limits_.pointSizeRange[1] = 1.0f;
+  if (!d.enabledFeatures->features.wideLines) ctx->limits_.lineWidthRange[1] = 1.0f;
   ctx->createDeviceObjects(d.pipelineCachePath);
   return ctx;
 }

@@ -43,6 +43,7 @@ struct GraphicsPipelineDesc {
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
   bool depthWrite = true;
+  bool dynamicLineWidth = false;  // line lists: vkCmdSetLineWidth sets each draw's width
   VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
   const VkSpecializationInfo* vertexSpecialization = nullptr;
   const VkSpecializationInfo* fragmentSpecialization = nullptr;

@@ -232,8 +232,8 @@ CrowdRenderer::~CrowdRenderer() {
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
-  for (VkPipeline p : {map_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_, shadowImpostorPoints_,
-                       impostorPoints_})
+  for (VkPipeline p : {map_, place_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_,
+                       shadowImpostorPoints_, impostorPoints_, impostorLines_})
     vkDestroyPipeline(ctx_.device(), p, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
   for (gpu::PipelineSet* p : {&cull_, &finalize_, &blend_, &draw_, &skin_, &drawSkinned_, &impostor_})
@@ -273,6 +273,10 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
+    // Line class c is c + 2 pixels wide (FarSpriteClassGpu); without wide lines only points.
+    const float widest = ctx_.limits().lineWidthRange[1];
+    if (options_.lineSprites && pointSpritePixels_ > 0.0f && widest >= 3.0f)
+      lineClasses_ = std::min(VANTAGE_MAX_LINE_CLASSES, std::uint32_t(widest) - 1u);
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kTexels);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kTexels);
     impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kTexels);
@@ -290,6 +294,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   } else {
     impostorInfo_ = Buffer(ctx_, sizeof(gpu::ImpostorArchetypeGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
     impostorRows_ = Buffer(ctx_, sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
+    impostorTiles_ = Buffer(ctx_, sizeof(gpu::ImpostorTileGpu), kTexels, MemoryDomain::kDevice);  // bound, unread
   }
   skinnedCapacity_ = skinnedVertexCapacity(instanceCount_, options_);
   std::vector<gpu::InstanceGpu> instances;
@@ -332,6 +337,14 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   impostorDraws_ = Buffer(ctx_, recordBytes,
                           kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                           MemoryDomain::kDevice);
+  sprites_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_SPRITE_CLASSES} * sizeof(gpu::FarSpriteClassGpu),
+                    kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDevice);
+  lineDraws_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_MAX_LINE_CLASSES} * sizeof(gpu::DrawCommandGpu),
+                      kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                      MemoryDomain::kDevice);
+  lineDrawCounts_ = Buffer(ctx_, VkDeviceSize{VANTAGE_MAX_LINE_CLASSES} * sizeof(std::uint32_t),
+                           kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                           MemoryDomain::kDevice);
   pointDraws_ = Buffer(ctx_, recordBytes,
                        kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
@@ -377,10 +390,10 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.visibleUint = gpu::createTexelView(dev, visibleList_, VK_FORMAT_R32_UINT);
   texels_.bucketInfoUint = gpu::createTexelView(dev, bucketInfo_, kUints);
   texels_.impostorsUint = gpu::createTexelView(dev, impostorInfo_, kUints);
+  texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
   if (atlas_) {
     texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
     texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
-    texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
   }
 }
 
@@ -407,12 +420,14 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {10, kSsbo, kCs}, {11, kSsbo, kCs}, {13, kSsbo, kCs}, {15, kTexelBuffer, kCs}, {16, kSsbo, kCs},
            {17, kSsbo, kCs}, {18, kSsbo, kCs},
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
-           {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs}},
+           {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs},
+           {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
-  // The map pass reads and writes what culling's set holds: the same layout, the same sets.
+  // The map and place passes read and write what culling's set holds: the same layout and sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
+  place_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_place_comp, ctx_.pipelineCache());
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
-                      {5, kSsbo, kCs}, {6, kSsbo, kCs}},
+                      {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
   compute(blend_,
           {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kTexelBuffer, kCs}, {3, kTexelBuffer, kCs}, {4, kSsbo, kCs},
@@ -479,6 +494,13 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   desc.vertex = shaders::crowd_impostor_point_vert;
   desc.fragment = shaders::crowd_impostor_point_frag;
   impostorPoints_ = gpu::createGraphicsPipeline(dev, desc);
+  if (lineClasses_ != 0) {
+    desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    desc.dynamicLineWidth = true;  // one draw per class
+    desc.vertex = shaders::crowd_impostor_line_vert;
+    desc.fragment = shaders::crowd_impostor_line_frag;
+    impostorLines_ = gpu::createGraphicsPipeline(dev, desc);
+  }
 
   if (!shadows()) return;
   // Into the shadow map: depth only, the meshes without a fragment shader (an empty one makes
@@ -569,9 +591,9 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
         .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).texelsAt(23, texels_.statesUint)
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
-        .write(dev);
+        .texelsAt(27, texels_.tiles).ssbo(sprites_).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
-        .ssbo(pointDraws_).ssbo(shadowPointDraws_).write(dev);
+        .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
         .texelsAt(3, texels_.stationsUint).ssbo(poses_).ssbo(parents_).ssbo(entries_).ssbo(stencils_)
         .ssbo(counters_).ssbo(instances_).ssbo(palettes_).ssbo(slots_).ssbo(states_).ssbo(hull_)
@@ -601,7 +623,9 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   const Frustum frustum = frustumFromViewProj(f.viewProj);
   for (int i = 0; i < 6; ++i) f.frustum[i] = frustum.planes[std::size_t(i)];
   f.waveCenter = glm::vec4(crowd_.waveCenter, 0.0f);
-  f.viewport = glm::vec4(float(viewport.width), float(viewport.height), 0.0f, 0.0f);
+  f.viewport = glm::vec4(float(viewport.width), float(viewport.height), float(settings.viewportOffset.x),
+                         float(settings.viewportOffset.y));
+  f.sprites = glm::uvec4(lineClasses_, 0u, 0u, 0u);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
   f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, pointSpritePixels_);
   f.counts = glm::uvec4(instanceCount_, bucketCount_, paletteStride_, settings.cull ? 1u : 0u);
@@ -662,6 +686,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   gpu::CrowdCountersGpu reset{};
   reset.dispatchMap = glm::uvec4(0, 1, 1, 0);
   vkCmdUpdateBuffer(cb, counters_.handle(), 0, sizeof reset, &reset);
+  vkCmdFillBuffer(cb, sprites_.handle(), 0, VK_WHOLE_SIZE, 0u);
   // The resets land before culling and the map pass count into them.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -694,10 +719,16 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdDispatch(cb, 1, 1, 1);
   stamp(cb, timestamps_, 5 * slot + 2);
   // The blend dispatch size is read as an indirect argument; the blend list, slots and local
-  // cameras by the blend shader.
+  // cameras by the blend shader; where each sprite class starts by the place pass.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  if (atlas_) {  // the sprites into their classes' entries (independent of the blend: no barrier)
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, place_);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
+    vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
+  }
 
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, blend_.layout, 0, 1, &s.blend, 0, nullptr);
@@ -748,6 +779,16 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
     vkCmdDrawIndexedIndirectCount(cb, impostorDraws_.handle(), 0, counters_.handle(),
                                   offsetof(gpu::CrowdCountersGpu, drawCount) + sizeof(std::uint32_t),
                                   bucketCount_, sizeof(gpu::DrawCommandGpu));
+    if (!shadowPass && lineClasses_ != 0) {  // the line sprites, a draw per width class
+      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorLines_);
+      const std::uint32_t archetypes = bucketCount_ / VANTAGE_MAX_LODS;
+      for (std::uint32_t c = 0; c < lineClasses_; ++c) {
+        vkCmdSetLineWidth(cb, float(c + 2));
+        vkCmdDrawIndirectCount(cb, lineDraws_.handle(), VkDeviceSize{c} * archetypes * sizeof(gpu::DrawCommandGpu),
+                               lineDrawCounts_.handle(), c * sizeof(std::uint32_t), archetypes,
+                               sizeof(gpu::DrawCommandGpu));
+      }
+    }
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
     vkCmdDrawIndirectCount(cb, (shadowPass ? shadowPointDraws_ : pointDraws_).handle(), 0, counters_.handle(),
                            offsetof(gpu::CrowdCountersGpu, drawCount) + (shadowPass ? 3 : 2) * sizeof(std::uint32_t),
@@ -923,6 +964,15 @@ CrowdRenderer::Readback CrowdRenderer::readBack() {
   r.shadowPointDraws.resize(std::min(r.counters.drawCount.w, bucketCount_));
   if (!r.shadowPointDraws.empty())
     copy(shadowPointDraws_, r.shadowPointDraws.size() * sizeof(gpu::DrawCommandGpu), r.shadowPointDraws.data());
+  if (lineClasses_ != 0) {
+    const std::uint32_t archetypes = bucketCount_ / VANTAGE_MAX_LODS;
+    std::vector<gpu::DrawCommandGpu> records(std::size_t{lineClasses_} * archetypes);
+    std::vector<std::uint32_t> counts(lineClasses_);
+    copy(lineDraws_, records.size() * sizeof(gpu::DrawCommandGpu), records.data());
+    copy(lineDrawCounts_, counts.size() * sizeof(std::uint32_t), counts.data());
+    for (std::uint32_t c = 0; c < lineClasses_; ++c)
+      for (std::uint32_t k = 0; k < std::min(counts[c], archetypes); ++k) r.lineDraws.push_back(records[c * archetypes + k]);
+  }
   return r;
 }
 

@@ -52,6 +52,10 @@ struct CrowdRenderOptions {
   // The default takes every impostor of the default LOD thresholds. 0, or a device without large
   // points: quads only.
   float pointSpritePixels = 40.0f;
+  // Of those, draw the ones narrower than the widest line as wide lines instead (a device with
+  // wideLines): lavapipe rasterizes a line as one rectangle as tall as the character and only
+  // as wide, where a point's square is as wide as it is tall (docs/PERFORMANCE.md).
+  bool lineSprites = true;
   // Impostors whose frame is smaller on screen than this (pixels: the side of its square) cast no
   // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
   // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
@@ -90,6 +94,9 @@ struct CrowdFrameSettings {
   // view space has a hull), and colouring by LOD.
   std::optional<StencilOptions> stencil;
   bool lodColors = false;
+  // Where recordDraw's viewport starts in the framebuffer (line sprites place their texels by
+  // pixel position); its size is update's `viewport`.
+  VkOffset2D viewportOffset{0, 0};
 };
 
 // Which of the crowd's draws a pass records (all by default).
@@ -152,6 +159,9 @@ class CrowdRenderer {
     std::vector<gpu::DrawCommandGpu> pointDraws;
     // The shadow pass's point-sprite records (drawCount.w): the casters among the point sprites.
     std::vector<gpu::DrawCommandGpu> shadowPointDraws;
+    // Line-sprite records, class by class (FarSpriteClassGpu; VkDrawIndirectCommands, two
+    // vertices per character); empty without line sprites.
+    std::vector<gpu::DrawCommandGpu> lineDraws;
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
     std::vector<gpu::ImpostorQuadGpu> impostorQuads;  // per visible slot (impostor slots only)
@@ -203,6 +213,7 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
       blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_,
+      sprites_, lineDraws_, lineDrawCounts_,
       impostorInfo_, impostorRows_, impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -231,8 +242,9 @@ class CrowdRenderer {
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;
   float pointSpritePixels_ = 0.0f;  // options_.pointSpritePixels as the device allows
+  std::uint32_t lineClasses_ = 0;   // line sprite classes (FarSpriteClassGpu) as the device allows
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
-  VkPipeline map_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
+  VkPipeline map_ = VK_NULL_HANDLE, place_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
   // draw_'s layout, unskinned vertex shader (vertex-shader skinning only: compute skinning's
   // draw is pass-through already). Each mode creates only its own pipelines.
   VkPipeline passThrough_ = VK_NULL_HANDLE;
@@ -240,6 +252,7 @@ class CrowdRenderer {
   VkPipeline shadowDraw_ = VK_NULL_HANDLE, shadowSkinned_ = VK_NULL_HANDLE,
              shadowImpostor_ = VK_NULL_HANDLE, shadowImpostorPoints_ = VK_NULL_HANDLE;
   VkPipeline impostorPoints_ = VK_NULL_HANDLE;  // impostor_'s layout: far characters as points
+  VkPipeline impostorLines_ = VK_NULL_HANDLE;   // and as lines (lineClasses_ != 0)
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   struct Sets {
     VkDescriptorSet cull, finalize, blend, draw, skin, drawSkinned, impostor;

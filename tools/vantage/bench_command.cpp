@@ -70,6 +70,7 @@ struct BenchResult {
   std::uint32_t visible = 0;
   std::uint64_t triangles = 0;
   std::uint64_t pointSprites = 0;  // far characters drawn as one point each (not in triangles)
+  std::uint64_t lineSprites = 0;   // or as one wide line each
   double memoryMb = 0, naiveMs = 0, ceilingMs = 0, blendGBps = 0, copyGBps = 0;
   double otherSkinningMs = 0;  // median frame with the other skinning mode, same scene
   // --layers: median frame with each part left out ("all": nothing left out), same run.
@@ -294,6 +295,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
   for (const auto& d : rb.draws) r.triangles += std::uint64_t(d.indexCount / 3) * d.instanceCount;
   for (const auto& d : rb.impostorDraws) r.triangles += d.indexCount / 3;
   for (const auto& d : rb.pointDraws) r.pointSprites += d.indexCount;  // vertexCount
+  for (const auto& d : rb.lineDraws) r.lineSprites += d.indexCount / 2;
   r.memoryMb = double(renderer.memoryBytes()) / (1 << 20);
   if (!o.png.empty() && count == o.counts.back()) {  // one more frame, read back
     copyPixels = true;
@@ -440,10 +442,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
     VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, CPU %.2f ms a frame, visible %u, %llu "
-                 "triangles, %llu point sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, "
+                 "triangles, %llu point and %llu line sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, "
                  "%.1f MB, naive %.1f ms",
                  r.characters, r.medianMs, r.p95Ms, r.cpuMsPerFrame, r.visible, (unsigned long long)r.triangles,
-                 (unsigned long long)r.pointSprites,
+                 (unsigned long long)r.pointSprites, (unsigned long long)r.lineSprites,
                  r.passes.cull, r.passes.finalize, r.passes.blend, r.passes.draw, r.memoryMb, r.naiveMs);
   }
 
@@ -470,6 +472,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["visible"] = r.visible;
     j["triangles"] = r.triangles;
     j["point_sprites"] = r.pointSprites;
+    j["line_sprites"] = r.lineSprites;
     j["gpu_memory_mb"] = r.memoryMb;
     j["naive_frame_ms"] = r.naiveMs;
     j["speedup_vs_naive"] = r.medianMs > 0 && r.naiveMs > 0 ? r.naiveMs / r.medianMs : 0.0;

@@ -209,11 +209,12 @@ struct StencilGpu {
 };
 VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
 
-// VkDrawIndexedIndirectCommand, as the GPU writes it. In the map pass's per-bucket records of the
-// impostor level, firstIndex counts the characters drawn as point sprites: they fill the
-// bucket's draw-list entries from the end, the quads from the start; vertexOffset counts those
-// point sprites that cast a shadow (CrowdCullPush.shadowPixels), listed again in the archetype's
-// caster region of the draw list (after the buckets' regions, one per archetype). The point
+// VkDrawIndexedIndirectCommand, as the GPU writes it. In the per-bucket records of the impostor
+// level, instanceCount counts the characters drawn as quads (the map pass: they fill the
+// bucket's draw-list entries from the start), firstIndex those drawn as sprites (finalize's
+// total of FarSpriteClassGpu.count: they fill the entries from the end), and vertexOffset the
+// sprites that cast a shadow (CrowdCullPush.shadowPixels), listed again in the archetype's caster
+// region of the draw list (after the buckets' regions, one per archetype). The point and line
 // records finalize writes are VkDrawIndirectCommands in the first four fields.
 struct DrawCommandGpu {
   uint indexCount;
@@ -257,9 +258,26 @@ struct CrowdFrameGpu {
   vec4 shadow;          // x strength (0: no shadows), y depth bias, z normal offset (world units),
                         // w (the shadow pass's frame) the smallest impostor quad that casts a
                         // shadow (ImpostorQuadGpu.size.z; 0 in the colour pass's)
-  vec4 viewport;        // x, y this pass's viewport size (pixels)
+  vec4 viewport;        // x, y this pass's viewport size, z, w its offset in the framebuffer (pixels)
+  uvec4 sprites;        // x the line classes in use (FarSpriteClassGpu; 0: every sprite a point)
 };
-VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 432);
+VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
+
+// Far characters drawn as one primitive each (sprites) come in classes by their width on
+// screen: class c < CrowdFrameGpu.sprites.x is drawn as a wide line of width c + 2 pixels
+// (crowd_impostor_line.vert: lavapipe rasterizes a line as one rectangle, the covered part's
+// width by its height rather than a point's square), one draw per class; the class after the
+// last is drawn as point sprites (wider than any line, or every sprite without lines). Per
+// (archetype, class): the map pass counts its members (and gives each its rank, in
+// ImpostorQuadGpu.tile.zw); finalize sets where the class starts in the archetype's impostor
+// draw list (from the end: the classes in order); crowd_place.comp puts each member there.
+#define VANTAGE_MAX_LINE_CLASSES 48u
+#define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
+struct FarSpriteClassGpu {
+  uint count;  // members (map pass)
+  uint first;  // draw-list entry of the first (finalize)
+};
+VANTAGE_CHECK_LAYOUT(FarSpriteClassGpu, 8);
 
 // Static scenery (the stands, the pitch): per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {
@@ -316,7 +334,8 @@ struct ImpostorQuadGpu {
   vec4 center;  // xyz world centre of the pose's frame, w heading (the character's +Z around +Y)
   vec4 size;    // x width, y height (world), z the frame's side on this frame's screen (pixels;
                 // +inf where it reaches behind the camera)
-  uvec4 tile;   // x atlas row (the key pose), y the tint as packed RGBA8, sRGB-encoded like the atlas
+  uvec4 tile;   // x atlas row (the key pose), y the tint as packed RGBA8, sRGB-encoded like the atlas,
+                // z 1 + its sprite class (FarSpriteClassGpu; 0: drawn as a quad), w its rank there
 };
 VANTAGE_CHECK_LAYOUT(ImpostorQuadGpu, 48);
 

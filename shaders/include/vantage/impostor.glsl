@@ -1,6 +1,8 @@
-// Far characters (impostors): what crowd_impostor.vert (quads) and crowd_impostor_point.vert
-// (point sprites) share. Needs: quadTexels, quadTexelsUint (ImpostorQuadGpu as 3 texels: center,
-// size as floats, tile as uints), tileTexels (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu).
+// Far characters (impostors): what crowd_impostor.vert (quads), crowd_impostor_point.vert (point
+// sprites) and crowd_impostor_line.vert (line sprites) share. Needs: quadTexels, quadTexelsUint
+// (ImpostorQuadGpu as 3 texels: center, size as floats, tile as uints), tileTexels
+// (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu).
+#include "vantage/impostor_sprite.glsl"
 
 ImpostorQuadGpu impostorQuad(uint slot) {
   const int t = int(slot) * 3;
@@ -14,22 +16,13 @@ ImpostorQuadGpu impostorQuad(uint slot) {
 const vec4 kLeftOut = vec4(2.0, 2.0, 2.0, 1.0);
 bool impostorLeftOut(ImpostorQuadGpu q) { return q.size.z < frame.shadow.w; }
 
-// The quad's horizontal axis, facing `toCamera` (the quad turns about +Y only).
-vec3 impostorRight(vec3 toCamera) {
-  const vec3 right = cross(vec3(0.0, 1.0, 0.0), toCamera);
-  return length(right) > 1e-6 ? normalize(right) : vec3(1.0, 0.0, 0.0);
-}
-
 // What shows an impostor quad from a camera: the atlas tile of the yaw bin the camera is seen in
 // from the character (character space faces +Z), in the row of its key pose, cut to the part the
 // character covers (ImpostorTileGpu). `rect`: that part in the quad's frame (x0, y0, x1, y1, y
 // down); lo, hi: its uv corners. Needs: the atlas's size (texels).
 void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rect, out vec2 lo, out vec2 hi) {
-  // Straight above the character the yaw is undefined: any bin will do, keep it defined.
-  const float yaw = abs(toCamera.x) + abs(toCamera.z) > 1e-6 ? atan(toCamera.x, toCamera.z) - q.center.w : 0.0;
-  const uint bin = uint(mod(round(yaw / (6.28318530718 / float(VANTAGE_IMPOSTOR_YAW_BINS))),
-                            float(VANTAGE_IMPOSTOR_YAW_BINS)));
-  rect = texelFetch(tileTexels, int(q.tile.x * VANTAGE_IMPOSTOR_YAW_BINS + bin));
+  const uint bin = impostorYawBin(q, toCamera);
+  rect = impostorCoveredRect(q, bin);
   const float rows = atlasSize.y / atlasSize.x * float(VANTAGE_IMPOSTOR_YAW_BINS);
   const vec2 tileLo = vec2(float(bin), float(q.tile.x)) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
   const vec2 tileSize = vec2(1.0) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
@@ -37,11 +30,6 @@ void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rec
   const vec2 inset = vec2(0.5) / atlasSize;
   lo = tileLo + rect.xy * tileSize + inset;
   hi = tileLo + rect.zw * tileSize - inset;
-}
-
-// A point of the quad's frame (x along `right`, y down, both 0..1) in the world.
-vec3 impostorPoint(ImpostorQuadGpu q, vec3 right, vec2 f) {
-  return q.center.xyz + (f.x - 0.5) * q.size.x * right + vec3(0.0, (0.5 - f.y) * q.size.y, 0.0);
 }
 
 // The quad's tint, sRGB-encoded as the atlas; the LOD colour while the viewer shows levels.

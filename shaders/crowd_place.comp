@@ -1,0 +1,26 @@
+#version 460
+// Per visible character, after finalize: a sprite (a far character drawn as one point or line)
+// takes its place in its archetype's impostor draw list, at its class's first entry (finalize)
+// plus its rank in the class (the map pass: ImpostorQuadGpu.tile.zw). Culling's set and layout.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
+
+layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
+layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
+layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
+layout(std430, set = 0, binding = 13) readonly buffer Slots { CrowdSlotGpu slots[]; };
+layout(std430, set = 0, binding = 16) readonly buffer Quads { ImpostorQuadGpu quads[]; };
+layout(std430, set = 0, binding = 28) readonly buffer Sprites { FarSpriteClassGpu sprites[]; };
+
+void main() {
+  const uint slot = gl_GlobalInvocationID.x;
+  if (slot >= counters.visible.x) return;
+  const uvec4 info = slots[slot].info;  // x instance, y bucket
+  if (info.y % VANTAGE_MAX_LODS != frame.options.x) return;  // not an impostor: its quad is stale
+  const uvec2 sprite = quads[slot].tile.zw;  // 1 + class, rank
+  if (sprite.x == 0u) return;  // a quad
+  const uint first = sprites[(info.y / VANTAGE_MAX_LODS) * VANTAGE_SPRITE_CLASSES + sprite.x - 1u].first;
+  drawList[first + sprite.y] = uvec2(info.x, slot);
+}
