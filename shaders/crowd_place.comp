@@ -10,16 +10,18 @@ layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 13) readonly buffer Slots { CrowdSlotGpu slots[]; };
-layout(std430, set = 0, binding = 16) readonly buffer Quads { ImpostorQuadGpu quads[]; };
 layout(std430, set = 0, binding = 28) readonly buffer Sprites { FarSpriteClassGpu sprites[]; };
+// The slots and quads as texels (lavapipe loads a storage buffer lane by lane): CrowdSlotGpu one
+// texel each, ImpostorQuadGpu three (tile the third).
+layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
+layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
 
 void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
-  const uvec4 info = slots[slot].info;  // x instance, y bucket
+  const uvec4 info = texelFetch(slotTexels, int(slot));  // x instance, y bucket
   if (info.y % VANTAGE_MAX_LODS != frame.options.x) return;  // not an impostor: its quad is stale
-  const uvec2 sprite = quads[slot].tile.zw;  // 1 + class, rank
+  const uvec2 sprite = texelFetch(quadTexelsUint, int(slot) * 3 + 2).zw;  // 1 + class, rank
   if (sprite.x == 0u) return;  // a quad
   const uint first = sprites[(info.y / VANTAGE_MAX_LODS) * VANTAGE_SPRITE_CLASSES + sprite.x - 1u].first;
   drawList[first + sprite.y] = uvec2(info.x, slot);

@@ -316,8 +316,10 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
   EXPECT_EQ(pointRecords[0] + lineRecords[0], 0u);
   EXPECT_GT(pointRecords[1], 0u);
   EXPECT_EQ(lineRecords[1], 0u);
-  EXPECT_GT(lineRecords[2], 0u);
-  EXPECT_EQ(pointRecords[2], 0u);  // none here is wider than the widest line
+  if (ctx_->limits().lineWidthRange[1] >= 3.0f) {  // wide lines (lavapipe: up to 255 px)
+    EXPECT_GT(lineRecords[2], 0u);
+    EXPECT_EQ(pointRecords[2], 0u);  // none here is wider than the widest line
+  }
   // Filtering differs a little (a sprite's texels are sampled without the quad's perspective), so
   // compare coverage: pixels far apart in colour, over the frame and in its edge columns.
   for (int v = 1; v < 3; ++v) {

@@ -259,8 +259,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     const StaticData::Lod& l = d.lods[b];
     // Vertex-shader skinning pulls source vertices (absolute index); the compute path's draw
     // reads each character's skinned copy (index local to the level).
-    // The impostor level's firstIndex counts its point sprites, vertexOffset those casting a
-    // shadow (gpu_types.h, DrawCommandGpu).
+    // The impostor level's firstIndex counts its sprites (points and lines), vertexOffset those
+    // casting a shadow (gpu_types.h, DrawCommandGpu).
     const bool impostorLevel = options_.impostors && b % VANTAGE_MAX_LODS == kImpostorLevel;
     bucketTemplate_.push_back({l.indexCount, 0u, impostorLevel ? 0u : l.firstIndex,
                                compute || impostorLevel ? 0 : std::int32_t(l.firstVertex), b * capacity});
@@ -391,10 +391,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.bucketInfoUint = gpu::createTexelView(dev, bucketInfo_, kUints);
   texels_.impostorsUint = gpu::createTexelView(dev, impostorInfo_, kUints);
   texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
-  if (atlas_) {
-    texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
-    texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
-  }
+  texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
+  texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
 }
 
 void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
@@ -421,7 +419,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {17, kSsbo, kCs}, {18, kSsbo, kCs},
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
            {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs},
-           {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}},
+           {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}, {29, kTexelBuffer, kCs}, {30, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map and place passes read and write what culling's set holds: the same layout and sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
@@ -591,7 +589,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(19, texels_.instancesUint).texelsAt(20, texels_.waveSamplesUint)
         .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).texelsAt(23, texels_.statesUint)
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
-        .texelsAt(27, texels_.tiles).ssbo(sprites_).write(dev);
+        .texelsAt(27, texels_.tiles).ssbo(sprites_).texelsAt(29, texels_.slotsUint)
+        .texelsAt(30, texels_.quadsUint).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
@@ -719,11 +718,13 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdDispatch(cb, 1, 1, 1);
   stamp(cb, timestamps_, 5 * slot + 2);
   // The blend dispatch size is read as an indirect argument; the blend list, slots and local
-  // cameras by the blend shader; where each sprite class starts by the place pass.
+  // cameras by the blend shader; where each sprite class starts, and the map pass's slots and
+  // quads (as texels), by the place pass.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  if (atlas_) {  // the sprites into their classes' entries (independent of the blend: no barrier)
+                     VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  if (pointSpritePixels_ > 0.0f) {  // the sprites into their classes' entries (beside the blend: no barrier)
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, place_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cull_.layout, 0, 1, &s.cull, 0, nullptr);
     vkCmdPushConstants(cb, cull_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
@@ -847,7 +848,7 @@ CrowdRenderer::FrameCounts CrowdRenderer::frameCounts(std::uint32_t slot) {
   for (std::uint32_t b = 0; b < bucketCount_; ++b) {
     gpu::DrawCommandGpu d;
     std::memcpy(&d, bytes + sizeof c + b * sizeof d, sizeof d);
-    // The impostor level's records count the characters drawn as point sprites in firstIndex.
+    // The impostor level's records count the characters drawn as sprites in firstIndex.
     const bool impostorLevel = atlas_ && b % VANTAGE_MAX_LODS == kImpostorLevel;
     out.perBucket[b] = d.instanceCount + (impostorLevel ? d.firstIndex : 0u);
   }
@@ -860,7 +861,8 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &impostorInfo_,
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &lineDraws_,
+                          &lineDrawCounts_, &impostorInfo_,
                           &impostorRows_, &impostorTiles_, &impostorQuads_, &quadIndices_})
     total += b->size();
   if (atlas_) total += std::uint64_t(atlas_->image.extent().width) * atlas_->image.extent().height * 4;

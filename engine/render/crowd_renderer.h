@@ -157,7 +157,8 @@ class CrowdRenderer {
     std::vector<gpu::DrawCommandGpu> impostorDraws;  // impostor records (drawCount.y)
     // Point-sprite impostor records (drawCount.z): VkDrawIndirectCommands in the first fields.
     std::vector<gpu::DrawCommandGpu> pointDraws;
-    // The shadow pass's point-sprite records (drawCount.w): the casters among the point sprites.
+    // The shadow pass's point-sprite records (drawCount.w): the casters among the sprites (points
+    // and lines alike: the shadow pass draws them all as points).
     std::vector<gpu::DrawCommandGpu> shadowPointDraws;
     // Line-sprite records, class by class (FarSpriteClassGpu; VkDrawIndirectCommands, two
     // vertices per character); empty without line sprites.

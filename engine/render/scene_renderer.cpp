@@ -129,6 +129,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   if (!drawShadows_[slot]) settings.shadow.strength = 0.0f;
   settings.stencil = frame.stencil;
   settings.lodColors = frame.lodColors;
+  settings.viewportOffset = frame.viewportOffset;
   crowd_->update(slot, camera, viewport, settings);
 
   const Lighting& l = options_.lighting;

@@ -51,6 +51,9 @@ struct SceneFrameSettings {
   bool shadows = true;  // false: the shadow map is cleared, not drawn (when built with shadows)
   bool cullScenery = true;  // false: every chunk of the scenery is drawn, in view or not
   SceneLayers layers;
+  // Where the colour pass's viewport starts in the host's framebuffer (its size is update's
+  // `viewport`): CrowdFrameSettings::viewportOffset.
+  VkOffset2D viewportOffset{0, 0};
 };
 
 class SceneRenderer {

@@ -371,7 +371,7 @@ VANTAGE_CHECK_LAYOUT(CrowdSkinnedGpu, 32);
 struct CrowdCullPush {
   uint bucketCapacity;  // draw-list entries reserved per bucket (= instance count)
   uint skinnedCapacity; // vertices in the compute-skinning output (0: vertex-shader skinning)
-  float shadowPixels;   // the smallest point sprite that casts a shadow (ImpostorQuadGpu.size.z)
+  float shadowPixels;   // the smallest sprite that casts a shadow (ImpostorQuadGpu.size.z)
   uint pad;
 };
 VANTAGE_CHECK_LAYOUT(CrowdCullPush, 16);
