@@ -669,7 +669,6 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
     timestampsWritten_[slot] = false;
     timestampsOpen_[slot] = true;
   }
-  stamp(cb, timestamps_, 5 * slot + 0);
   // The previous frame's passes and draw are done with the records, counters, stencils and
   // palettes before this frame resets and rewrites them (WAR across submissions).
   gpu::memoryBarrier(cb,
@@ -680,6 +679,9 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  // After that barrier: on lavapipe it waits for the previous frame's rasterization, which is
+  // not culling's time.
+  stamp(cb, timestamps_, 5 * slot + 0);
   vkCmdUpdateBuffer(cb, buckets_.handle(), 0, bucketTemplate_.size() * sizeof(gpu::DrawCommandGpu),
                     bucketTemplate_.data());
   gpu::CrowdCountersGpu reset{};
