@@ -349,6 +349,47 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
   EXPECT_GT(double(same) / double(frames[1].size()), 0.995);
 }
 
+// A host drawing into part of its framebuffer (an editor's panel) gives the viewport's offset in
+// SceneFrameSettings: the frame there is the one drawn at the origin, the sky's bands and the far
+// characters' line sprites (placed by pixel position) included.
+TEST_F(SceneRender, AViewportAwayFromTheOriginShowsTheSameFrame) {
+  const StandView view;
+  GlobalCamera camera = view.scene.camera(0.0f);
+  camera.position = {0.0f, 6.0f, 20.0f};  // across the stadium: far characters and sky
+  camera.lookAt = {0.0f, 8.0f, -30.0f};
+  render::SceneRenderer renderer(*ctx_, view.scene.crowd, &view.scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, view.options);
+  renderScene(*ctx_, renderer, camera);  // the shadow map holds this camera's casters
+  const auto atOrigin = renderScene(*ctx_, renderer, camera);
+  ASSERT_GT(renderer.crowd().readBack().lineDraws.size(), 0u);
+
+  const VkExtent2D wide{2 * kSize.width, kSize.height};
+  render::OffscreenTarget target(*ctx_, wide);
+  render::SceneFrameSettings settings;
+  settings.viewportOffset = {std::int32_t(kSize.width), 0};  // the right half
+  renderer.update(0, camera, kSize, settings);
+  ctx_->submitAndWait([&](VkCommandBuffer cb) {
+    renderer.recordBeforeRendering(cb, 0);
+    target.begin(cb, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    const VkViewport viewport{float(kSize.width), 0.0f, float(kSize.width), float(kSize.height), 0.0f, 1.0f};
+    const VkRect2D scissor{settings.viewportOffset, kSize};
+    vkCmdSetViewport(cb, 0, 1, &viewport);
+    vkCmdSetScissor(cb, 0, 1, &scissor);
+    renderer.recordDraw(cb, 0);
+    target.endAndCopy(cb);
+  });
+  const auto px = target.pixels();
+  std::size_t differ = 0, untouched = 0;
+  for (std::size_t y = 0; y < kSize.height; ++y)
+    for (std::size_t x = 0; x < kSize.width; ++x) {
+      const std::size_t left = 4 * (y * wide.width + x), right = left + 4 * kSize.width;
+      differ += !std::equal(px.begin() + right, px.begin() + right + 4, atOrigin.begin() + 4 * (y * kSize.width + x));
+      untouched += px[left] == 0 && px[left + 1] == 0 && px[left + 2] == 255;  // the clear
+    }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(untouched, std::size_t{kSize.width} * kSize.height);
+}
+
 TEST_F(SceneRender, ShadowMapIsRedrawnEveryOtherFrameWithItsCasters) {
   // The map is redrawn whole every other frame, with the characters that frame's camera sees; the
   // frame between shows the casters of the one before. A renderer whose first frame looks at the

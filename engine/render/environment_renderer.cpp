@@ -130,7 +130,7 @@ EnvironmentRenderer::~EnvironmentRenderer() {
 
 void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame,
                                  const GlobalCamera& camera, VkExtent2D extent, const Lighting& lighting,
-                                 bool cull) {
+                                 bool cull, VkOffset2D origin) {
   std::memcpy(frames_[slot].mapped(), &frame, sizeof frame);
   // The chunks in view; neighbours in upload order (the same pipeline) become one draw.
   const Frustum frustum = frustumFromViewProj(frame.viewProj);
@@ -160,7 +160,7 @@ void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrame
     const glm::vec4 c = targetColor(colorFormat_, glm::vec4(glm::mix(lighting.skyHorizon, lighting.skyZenith,
                                                                      up * (2.0f - up)), 1.0f));
     SkyBand b;
-    b.rect = {{{0, std::int32_t(y0)}, {extent.width, y1 - y0}}, 0, 1};
+    b.rect = {{{origin.x, origin.y + std::int32_t(y0)}, {extent.width, y1 - y0}}, 0, 1};
     b.color = {{c.r, c.g, c.b, 1.0f}};
     bands.push_back(b);
   }

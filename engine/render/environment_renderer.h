@@ -51,10 +51,11 @@ class EnvironmentRenderer {
                             float margin);
 
   // The scenery's constants, the chunks in the view of `frame.viewProj` (every chunk when `cull`
-  // is false), and the sky for `camera` at `extent` (its gradient from `lighting`).
+  // is false), and the sky for `camera` over the viewport `extent` at `origin` in the framebuffer
+  // (its gradient from `lighting`).
   void update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame, const GlobalCamera& camera,
-              VkExtent2D extent, const Lighting& lighting, bool cull = true);
-  // Inside dynamic rendering, first: the sky over the whole colour attachment.
+              VkExtent2D extent, const Lighting& lighting, bool cull = true, VkOffset2D origin = {0, 0});
+  // Inside dynamic rendering, first: the sky over the viewport.
   void recordSky(VkCommandBuffer cb, std::uint32_t slot);
   // Inside dynamic rendering: the scenery (after the crowd, so the depth test rejects what the
   // crowd already covers).

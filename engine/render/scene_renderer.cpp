@@ -147,7 +147,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   // find their hits' coordinates from it.
   const glm::vec4 c = shadow_.viewProj * glm::vec4(camera.position, 1.0f);
   f.shadowCamera = glm::vec4(0.5f * glm::vec2(c) + 0.5f, c.z - shadow_.depthBias, 0.0f);
-  environment_->update(slot, f, camera, viewport, l, frame.cullScenery);
+  environment_->update(slot, f, camera, viewport, l, frame.cullScenery, frame.viewportOffset);
 }
 
 void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot) {

@@ -52,7 +52,7 @@ struct SceneFrameSettings {
   bool cullScenery = true;  // false: every chunk of the scenery is drawn, in view or not
   SceneLayers layers;
   // Where the colour pass's viewport starts in the host's framebuffer (its size is update's
-  // `viewport`): CrowdFrameSettings::viewportOffset.
+  // `viewport`): the sky's bands and the far characters' line sprites are placed by it.
   VkOffset2D viewportOffset{0, 0};
 };
 
