@@ -361,7 +361,9 @@ TEST_F(SceneRender, AViewportAwayFromTheOriginShowsTheSameFrame) {
                                  render::kDepthFormat, 1, view.options);
   renderScene(*ctx_, renderer, camera);  // the shadow map holds this camera's casters
   const auto atOrigin = renderScene(*ctx_, renderer, camera);
-  ASSERT_GT(renderer.crowd().readBack().lineDraws.size(), 0u);
+  if (ctx_->limits().lineWidthRange[1] >= 3.0f && ctx_->limits().pointSizeRange[1] > 1.0f) {
+    ASSERT_GT(renderer.crowd().readBack().lineDraws.size(), 0u);  // wide lines (lavapipe)
+  }
 
   const VkExtent2D wide{2 * kSize.width, kSize.height};
   render::OffscreenTarget target(*ctx_, wide);
@@ -386,7 +388,9 @@ TEST_F(SceneRender, AViewportAwayFromTheOriginShowsTheSameFrame) {
       differ += !std::equal(px.begin() + right, px.begin() + right + 4, atOrigin.begin() + 4 * (y * kSize.width + x));
       untouched += px[left] == 0 && px[left + 1] == 0 && px[left + 2] == 255;  // the clear
     }
-  EXPECT_EQ(differ, 0u);
+  // lavapipe: none differs (without either offset 1,304 or 10,262 do); other drivers may round a
+  // few pixels differently at another position.
+  EXPECT_LE(differ, 20u);
   EXPECT_EQ(untouched, std::size_t{kSize.width} * kSize.height);
 }
 

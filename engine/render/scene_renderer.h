@@ -52,7 +52,9 @@ struct SceneFrameSettings {
   bool cullScenery = true;  // false: every chunk of the scenery is drawn, in view or not
   SceneLayers layers;
   // Where the colour pass's viewport starts in the host's framebuffer (its size is update's
-  // `viewport`): the sky's bands and the far characters' line sprites are placed by it.
+  // `viewport`): the sky's bands and the far characters' line sprites are placed by it. The
+  // viewport must lie inside the render area (the sky is cleared: vkCmdClearAttachments rects
+  // may not leave it).
   VkOffset2D viewportOffset{0, 0};
 };
 
