@@ -5,7 +5,7 @@ vantage_add_shaders(
           crowd.vert crowd.frag copy.comp crowd_skin.comp crowd_skinned.vert
           crowd_impostor.vert crowd_impostor.frag crowd_impostor_depth.frag crowd_shadowed.frag
           crowd_impostor_point.vert crowd_impostor_point.frag crowd_impostor_point_depth.frag
-          crowd_impostor_line.vert crowd_impostor_line.frag crowd_place.comp
+          crowd_impostor_line.vert crowd_impostor_line.frag crowd_place.comp crowd_pair.comp
           environment.vert environment.frag)
 add_library(Vantage::shaders ALIAS vantage_shaders)
 # The header shared by C++ and GLSL (buffer layouts).

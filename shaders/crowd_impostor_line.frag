@@ -1,21 +1,28 @@
 #version 460
-// A far character's line sprite (crowd_impostor_line.vert): the covered part gets its tile, as
-// crowd_impostor_point.frag; the line's spare width and the tile's empty texels are cut out.
+// A far character's line sprite, or a pair's (crowd_impostor_line.vert): the member whose side
+// of the split the pixel lies on; its covered part gets its tile, as crowd_impostor_point.frag;
+// the line's spare width and the tile's empty texels are cut out.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 #include "vantage/srgb.glsl"
 
 layout(set = 0, binding = 3) uniform sampler2D atlas;
 
-layout(location = 0) flat in vec4 inTile;
-layout(location = 1) flat in vec4 inPart;
-layout(location = 2) flat in vec3 inTint;
+layout(location = 0) flat in vec4 inTileA;
+layout(location = 1) flat in vec4 inPartA;
+layout(location = 2) flat in vec3 inTintA;
+layout(location = 3) flat in vec4 inTileB;
+layout(location = 4) flat in vec4 inPartB;
+layout(location = 5) flat in vec3 inTintB;
+layout(location = 6) flat in float inSplit;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const vec2 local = (gl_FragCoord.xy - inPart.xy) * inPart.zw + 0.5;  // in the part: 0..1, v down
+  const bool b = gl_FragCoord.x >= inSplit;
+  const vec4 tile = b ? inTileB : inTileA, part = b ? inPartB : inPartA;
+  const vec2 local = (gl_FragCoord.xy - part.xy) * part.zw + 0.5;  // in the part: 0..1, v down
   if (any(notEqual(local, clamp(local, 0.0, 1.0)))) discard;
-  const vec4 texel = texture(atlas, mix(inTile.xy, inTile.zw, local));
+  const vec4 texel = texture(atlas, mix(tile.xy, tile.zw, local));
   if (texel.a < 0.5) discard;
-  outColor = vec4(targetColorFromSrgb(texel.rgb * inTint), 1.0);
+  outColor = vec4(targetColorFromSrgb(texel.rgb * (b ? inTintB : inTintA)), 1.0);
 }

@@ -2,8 +2,10 @@
 // Far characters as line sprites (FarSpriteClassGpu): a wide line through the middle of the
 // tile's covered part, from half a pixel below it to half a pixel above; the draw's line width
 // (its class) is at least a pixel wider than the part. lavapipe rasterizes the line as one
-// rectangle, which a point sprite's square exceeds by the part's height less its width. Two
-// vertices per draw-list entry; otherwise as crowd_impostor_point.vert.
+// rectangle, which a point sprite's square exceeds by the part's height less its width. A pair
+// of neighbours (crowd_pair.comp) is one line around both parts, the fragment shader choosing
+// the member by x. Two vertices per draw-list entry (x the partner's slot or VANTAGE_NONE, y the
+// slot); otherwise as crowd_impostor_point.vert.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -14,28 +16,65 @@ layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only
 layout(set = 0, binding = 4) uniform samplerBuffer tileTexels;
 layout(set = 0, binding = 5) uniform usamplerBuffer quadTexelsUint;
 
-layout(location = 0) flat out vec4 outTile;  // the tile's uv corners: lo.xy, hi.xy
-layout(location = 1) flat out vec4 outPart;  // the covered part on screen: centre (pixels), 1 / size
-layout(location = 2) flat out vec3 outTint;  // sRGB-encoded, as the atlas
+// Per member, the left one (a) first: the tile's uv corners (lo.xy, hi.xy), the covered part on
+// screen (centre in pixels, 1 / size), the tint (sRGB-encoded, as the atlas); where b starts.
+layout(location = 0) flat out vec4 outTileA;
+layout(location = 1) flat out vec4 outPartA;
+layout(location = 2) flat out vec3 outTintA;
+layout(location = 3) flat out vec4 outTileB;
+layout(location = 4) flat out vec4 outPartB;
+layout(location = 5) flat out vec3 outTintB;
+layout(location = 6) flat out float outSplit;  // pixels (x): b from there on
 
 #include "vantage/lod_colors.glsl"
 #include "vantage/srgb.glsl"
 #include "vantage/impostor.glsl"
 
-void main() {
-  const ImpostorQuadGpu q = impostorQuad(texelFetch(drawListTexels, gl_VertexIndex >> 1).y);
+struct Member {
+  vec4 tile, part;  // as the outputs
+  vec3 tint;
+  vec2 lo, hi;      // the part's corners (pixels)
+  vec4 clip;        // its centre (clip space)
+};
+
+Member member(uint slot) {
+  const ImpostorQuadGpu q = impostorQuad(slot);
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   vec4 rect;
   vec2 lo, hi;
   impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
-  vec4 c;
+  Member m;
   vec2 halfSize;
-  impostorSprite(q, rect, impostorRight(toCamera), c, halfSize);
-  const vec2 pixels = 0.5 * frame.viewport.xy;  // NDC -> pixels
-  const vec2 ndc = c.xy / c.w;
-  outTile = vec4(lo, hi);
-  outPart = vec4((ndc + 1.0) * pixels + frame.viewport.zw, vec2(0.5) / max(halfSize, vec2(1e-3)));
-  outTint = impostorTint(q);
-  const float dy = (halfSize.y + 0.5) / pixels.y * ((gl_VertexIndex & 1) == 0 ? 1.0 : -1.0);
-  gl_Position = vec4((ndc + vec2(0.0, dy)) * c.w, c.zw);
+  impostorSprite(q, rect, impostorRight(toCamera), m.clip, halfSize);
+  const vec2 center = (m.clip.xy / m.clip.w + 1.0) * 0.5 * frame.viewport.xy + frame.viewport.zw;
+  m.tile = vec4(lo, hi);
+  m.part = vec4(center, vec2(0.5) / max(halfSize, vec2(1e-3)));
+  m.tint = impostorTint(q);
+  m.lo = center - halfSize;
+  m.hi = center + halfSize;
+  return m;
+}
+
+void main() {
+  const uvec2 entry = texelFetch(drawListTexels, gl_VertexIndex >> 1).xy;
+  const bool pair = entry.x != VANTAGE_NONE;
+  Member a = member(entry.y);
+  Member b = member(pair ? entry.x : entry.y);
+  if (b.part.x < a.part.x) {
+    const Member t = a;
+    a = b;
+    b = t;
+  }
+  outTileA = a.tile;
+  outPartA = a.part;
+  outTintA = a.tint;
+  outTileB = b.tile;
+  outPartB = b.part;
+  outTintB = b.tint;
+  outSplit = pair ? 0.5 * (a.part.x + b.part.x) : 1e30;
+  // The segment through the middle of both parts, from half a pixel below to half a pixel above.
+  const vec2 lo = min(a.lo, b.lo), hi = max(a.hi, b.hi);
+  const vec2 end = vec2(0.5 * (lo.x + hi.x), (gl_VertexIndex & 1) == 0 ? hi.y + 0.5 : lo.y - 0.5);
+  const vec2 ndc = (end - frame.viewport.zw) / (0.5 * frame.viewport.xy) - 1.0;
+  gl_Position = vec4(ndc * a.clip.w, a.clip.zw);
 }

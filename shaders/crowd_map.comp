@@ -40,8 +40,6 @@ layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
-layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
-layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
@@ -52,7 +50,6 @@ mat4 instanceMatrix(uint index, int first) {
 #include "vantage/srgb.glsl"
 #include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
-#include "vantage/impostor_sprite.glsl"
 
 // A far character's frame on screen: the side of its square in pixels (twice the height its top
 // half spans, a pixel spare; +inf where the frame's centre or top lies behind the camera), which
@@ -72,17 +69,6 @@ float impostorPixels(ImpostorQuadGpu q, out bool sprite) {
   const float pixels = inFront ? side * 0.5 * frame.viewport.y : uintBitsToFloat(0x7f800000u);
   sprite = inFront && pixels <= frame.lodPixels.w && all(lessThan(abs(c.xy / c.w) + margin, vec2(1.0)));
   return pixels;
-}
-
-// A sprite's class (FarSpriteClassGpu): the narrowest line at least a pixel wider than the tile's
-// covered part on screen, as crowd_impostor_line.vert places it; the points' class if none is.
-uint spriteClass(ImpostorQuadGpu q) {
-  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-  vec4 center;
-  vec2 halfSize;
-  impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
-  const float width = 2.0 * halfSize.x;  // class c: narrower than c + 1 (NaN: a point)
-  return width < float(frame.sprites.x) ? uint(width) : frame.sprites.x;
 }
 
 void main() {
@@ -128,10 +114,7 @@ void main() {
     q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
     pixels = impostorPixels(q, sprite);
     q.size.z = pixels;
-    if (sprite) {  // its sprite class and its rank there (crowd_place.comp lists it)
-      const uint c = spriteClass(q);
-      q.tile.zw = uvec2(c + 1u, atomicAdd(sprites[info.x * VANTAGE_SPRITE_CLASSES + c].count, 1u));
-    }
+    q.tile.z = sprite ? 1u : 0u;  // crowd_pair.comp classes the sprites
     quads[slot] = q;
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;
@@ -147,7 +130,7 @@ void main() {
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
-  if (sprite) {  // listed by crowd_place.comp, once finalize has placed the classes
+  if (sprite) {  // listed by crowd_place.comp, once classed and placed
     // Those large enough to cast a shadow again, in the archetype's caster region, for the
     // shadow pass (the others' shadows fall a pixel or two beside them: CrowdRenderOptions).
     if (pixels >= push.shadowPixels) {

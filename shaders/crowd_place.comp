@@ -1,7 +1,7 @@
 #version 460
 // Per visible character, after finalize: a sprite (a far character drawn as one point or line)
 // takes its place in its archetype's impostor draw list, at its class's first entry (finalize)
-// plus its rank in the class (the map pass: ImpostorQuadGpu.tile.zw). Culling's set and layout.
+// plus its rank in the class (crowd_pair.comp); a pair's entry names both. Culling's set and layout.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
@@ -15,14 +15,16 @@ layout(std430, set = 0, binding = 28) readonly buffer Sprites { FarSpriteClassGp
 // texel each, ImpostorQuadGpu three (tile the third).
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
 layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
+layout(set = 0, binding = 38) uniform usamplerBuffer spriteSlotTexels;  // crowd_pair.comp's
 
 void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
   const uvec4 info = texelFetch(slotTexels, int(slot));  // x instance, y bucket
   if (info.y % VANTAGE_MAX_LODS != frame.options.x) return;  // not an impostor: its quad is stale
-  const uvec2 sprite = texelFetch(quadTexelsUint, int(slot) * 3 + 2).zw;  // 1 + class, rank
-  if (sprite.x == 0u) return;  // a quad
+  if (texelFetch(quadTexelsUint, int(slot) * 3 + 2).z == 0u) return;  // a quad
+  const uvec4 sprite = texelFetch(spriteSlotTexels, int(slot));  // 1 + class (0: none), rank, partner
+  if (sprite.x == 0u) return;  // drawn with its neighbour
   const uint first = sprites[(info.y / VANTAGE_MAX_LODS) * VANTAGE_SPRITE_CLASSES + sprite.x - 1u].first;
-  drawList[first + sprite.y] = uvec2(info.x, slot);
+  drawList[first + sprite.y] = uvec2(sprite.z, slot);  // the partner's slot (VANTAGE_NONE: alone), its own
 }

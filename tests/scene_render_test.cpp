@@ -78,10 +78,10 @@ class SceneRender : public test::GpuTest {};
 // The wave scene from the pitch, close to one stand's first rows: meshes, impostors, stands,
 // pitch, shadows and sky in view, most of the stadium behind or beside the camera.
 struct StandView {
-  Scene scene = test::loadWaveScene(2000);
+  Scene scene;
   render::SceneRenderOptions options;
-  GlobalCamera camera = scene.camera(0.0f);
-  StandView() {
+  GlobalCamera camera;
+  explicit StandView(std::uint32_t characters = 2000) : scene(test::loadWaveScene(characters)), camera(scene.camera(0.0f)) {
     options.lighting = scene.lighting;
     options.lighting.shadowMapSize = 512;
     camera.position = {0.0f, 2.0f, -18.0f};
@@ -290,21 +290,25 @@ TEST_F(SceneRender, SceneryOutOfViewIsSkippedAndNothingInViewIsMissed) {
 }
 
 TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
-  // Far characters a few pixels tall become sprites, points or wide lines (FarSpriteClassGpu);
-  // those whose square crosses the view's edge stay quads (a point whose centre leaves the view
-  // is dropped whole). From across the stadium, at the test's small size, most of the crowd is
-  // tiny, and the view cuts through it. Frames: quads only, points only, lines (the default).
-  const StandView view;
+  // Far characters a few pixels tall become sprites, points or wide lines (FarSpriteClassGpu),
+  // neighbours side by side a line for the two; those whose square crosses the view's edge stay
+  // quads (a point whose centre leaves the view is dropped whole). From across the stadium, at the
+  // test's small size, most of the crowd is tiny, and the view cuts through it. Frames: quads
+  // only, points only, lines, lines with pairs (the default). 10,000 characters fill most seats,
+  // so that neighbours sit side by side.
+  const StandView view(10000);
   const Scene& scene = view.scene;
   GlobalCamera camera = scene.camera(0.0f);
   camera.position = {0.0f, 6.0f, 20.0f};
   camera.lookAt = {0.0f, 8.0f, -30.0f};
-  std::vector<std::uint8_t> frames[3];
-  std::size_t pointRecords[3], lineRecords[3];
-  for (int i = 0; i < 3; ++i) {
+  constexpr int kVariants = 4;
+  std::vector<std::uint8_t> frames[kVariants];
+  std::size_t pointRecords[kVariants], lineRecords[kVariants], lines[kVariants], sprites[kVariants];
+  for (int i = 0; i < kVariants; ++i) {
     render::SceneRenderOptions options = view.options;
     if (i == 0) options.crowd.pointSpritePixels = 0.0f;
-    options.crowd.lineSprites = i == 2;
+    options.crowd.lineSprites = i >= 2;
+    options.crowd.pairSprites = i == 3;
     render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
                                    render::kDepthFormat, 1, options);
     renderScene(*ctx_, renderer, camera);  // the next frame's shadow map holds this camera's casters
@@ -312,18 +316,25 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
     const auto rb = renderer.crowd().readBack();
     pointRecords[i] = rb.counters.drawCount.z;
     lineRecords[i] = rb.lineDraws.size();
+    lines[i] = sprites[i] = 0;
+    for (const auto& d : rb.lineDraws) lines[i] += d.indexCount / 2;
+    for (std::size_t slot = 0; slot < rb.slots.size(); ++slot)
+      sprites[i] += rb.slots[slot].info.y % VANTAGE_MAX_LODS == 2 && rb.impostorQuads[slot].tile.z != 0;
   }
-  EXPECT_EQ(pointRecords[0] + lineRecords[0], 0u);
+  EXPECT_EQ(pointRecords[0] + lineRecords[0] + sprites[0], 0u);
   EXPECT_GT(pointRecords[1], 0u);
   EXPECT_EQ(lineRecords[1], 0u);
   if (ctx_->limits().lineWidthRange[1] >= 3.0f) {  // wide lines (lavapipe: up to 255 px)
-    EXPECT_GT(lineRecords[2], 0u);
     EXPECT_EQ(pointRecords[2], 0u);  // none here is wider than the widest line
+    EXPECT_EQ(lines[2], sprites[2]);  // one line each
+    // Pairs: one line for two.
+    EXPECT_GE(lines[3], sprites[3] / 2);
+    EXPECT_LT(lines[3], sprites[3] * 9 / 10);
   }
   // Filtering differs a little (a sprite's texels are sampled without the quad's perspective), so
   // compare coverage: pixels far apart in colour, over the frame and in its edge columns.
-  for (int v = 1; v < 3; ++v) {
-    SCOPED_TRACE(v == 1 ? "points" : "lines");
+  for (int v = 1; v < kVariants; ++v) {
+    SCOPED_TRACE(v == 1 ? "points" : v == 2 ? "lines" : "pairs");
     auto differs = [&](std::size_t x, std::size_t y) {
       const std::size_t i = 4 * (y * kSize.width + x);
       int worst = 0;
@@ -338,8 +349,8 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
         edges += d && (x < 3 || x + 3 >= kSize.width);
       }
     const double pixels = double(kSize.width) * kSize.height;
-    // Measured: 0.5 % of the frame for both, none of the edge columns (points dropped at the
-    // edges: 2.5 %).
+    // Measured: 1.9 % of the frame for points and lines, 2.1 % with pairs (1,632 lines for 2,492
+    // sprites); none of the edge columns (points dropped at the edges would be a few %).
     EXPECT_LT(double(all) / pixels, 0.03);
     EXPECT_LT(double(edges) / (6.0 * kSize.height), 0.01);
   }

@@ -228,11 +228,11 @@ CrowdRenderer::~CrowdRenderer() {
                          texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
                          texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
                          texels_.palettes, texels_.slotsUint, texels_.skinned, texels_.statesUint,
-                         texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint})
+                         texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint, texels_.spriteSlots})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
-  for (VkPipeline p : {map_, place_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_,
+  for (VkPipeline p : {map_, pair_, place_, passThrough_, shadowDraw_, shadowSkinned_, shadowImpostor_,
                        shadowImpostorPoints_, impostorPoints_, impostorLines_})
     vkDestroyPipeline(ctx_.device(), p, nullptr);
   vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
@@ -337,6 +337,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   impostorDraws_ = Buffer(ctx_, recordBytes,
                           kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                           MemoryDomain::kDevice);
+  spriteSlots_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(glm::uvec4), kStorage | kTexels,
+                        MemoryDomain::kDevice);
   sprites_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_SPRITE_CLASSES} * sizeof(gpu::FarSpriteClassGpu),
                     kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDevice);
   lineDraws_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_MAX_LINE_CLASSES} * sizeof(gpu::DrawCommandGpu),
@@ -393,6 +395,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.tiles = gpu::createTexelView(dev, impostorTiles_, kFloats);
   texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
   texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
+  texels_.spriteSlots = gpu::createTexelView(dev, spriteSlots_, kUints);
 }
 
 void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
@@ -419,11 +422,13 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {17, kSsbo, kCs}, {18, kSsbo, kCs},
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
            {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs},
-           {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}, {29, kTexelBuffer, kCs}, {30, kTexelBuffer, kCs}},
+           {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}, {29, kTexelBuffer, kCs}, {30, kTexelBuffer, kCs},
+           {36, kTexelBuffer, kCs}, {37, kSsbo, kCs}, {38, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map and place passes read and write what culling's set holds: the same layout and sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
   place_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_place_comp, ctx_.pipelineCache());
+  pair_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_pair_comp, ctx_.pipelineCache());
   compute(finalize_, {{0, kUbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
                       {5, kSsbo, kCs}, {6, kSsbo, kCs}, {7, kSsbo, kCs}, {8, kSsbo, kCs}, {9, kSsbo, kCs}},
           0, shaders::crowd_finalize_comp);
@@ -590,7 +595,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(21, texels_.archetypes).texelsAt(22, texels_.keyViewsUint).texelsAt(23, texels_.statesUint)
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
         .texelsAt(27, texels_.tiles).ssbo(sprites_).texelsAt(29, texels_.slotsUint)
-        .texelsAt(30, texels_.quadsUint).write(dev);
+        .texelsAt(30, texels_.quadsUint)
+        .texelsAt(36, texels_.quads).ssboAt(37, spriteSlots_).texelsAt(38, texels_.spriteSlots).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
@@ -624,7 +630,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.waveCenter = glm::vec4(crowd_.waveCenter, 0.0f);
   f.viewport = glm::vec4(float(viewport.width), float(viewport.height), float(settings.viewportOffset.x),
                          float(settings.viewportOffset.y));
-  f.sprites = glm::uvec4(lineClasses_, 0u, 0u, 0u);
+  f.sprites = glm::uvec4(lineClasses_, options_.pairSprites && lineClasses_ != 0 ? 1u : 0u, 0u, 0u);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
   f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, pointSpritePixels_);
   f.counts = glm::uvec4(instanceCount_, bucketCount_, paletteStride_, settings.cull ? 1u : 0u);
@@ -709,10 +715,19 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, map_);
   vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
   stamp(cb, timestamps_, 5 * slot + 1);
-  // The map pass's counts and records are complete before finalize compacts them.
+  // The map pass's counts and records are complete before finalize compacts them, and its
+  // states, slots and quads before the pair pass reads them (as texels).
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                     VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  if (pointSpritePixels_ > 0.0f) {  // the sprites classed (and paired) before finalize lays them out
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pair_);
+    vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
+    gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  }
 
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.layout, 0, 1, &s.finalize, 0,
@@ -863,7 +878,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &lineDraws_,
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &spriteSlots_, &lineDraws_,
                           &lineDrawCounts_, &impostorInfo_,
                           &impostorRows_, &impostorTiles_, &impostorQuads_, &quadIndices_})
     total += b->size();

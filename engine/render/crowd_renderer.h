@@ -56,6 +56,11 @@ struct CrowdRenderOptions {
   // wideLines): lavapipe rasterizes a line as one rectangle as tall as the character and only
   // as wide, where a point's square is as wide as it is tall (docs/PERFORMANCE.md).
   bool lineSprites = true;
+  // And draw two neighbours (instances 2k, 2k + 1: seats side by side) that are both line
+  // sprites side by side on screen as one line around both: a fifth fewer of the sprites' 4x4
+  // blocks at 100,000 characters (docs/PERFORMANCE.md). Where they overlap, the split between
+  // them cuts what reaches across (a far character's hand).
+  bool pairSprites = true;
   // Impostors whose frame is smaller on screen than this (pixels: the side of its square) cast no
   // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
   // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
@@ -161,7 +166,7 @@ class CrowdRenderer {
     // and lines alike: the shadow pass draws them all as points).
     std::vector<gpu::DrawCommandGpu> shadowPointDraws;
     // Line-sprite records, class by class (FarSpriteClassGpu; VkDrawIndirectCommands, two
-    // vertices per character); empty without line sprites.
+    // vertices per line: a character, or a pair of neighbours); empty without line sprites.
     std::vector<gpu::DrawCommandGpu> lineDraws;
     std::vector<gpu::CrowdSlotGpu> slots;        // per visible slot
     std::vector<gpu::CrowdSkinnedGpu> skinned;   // compute skinning's output (used part)
@@ -214,7 +219,7 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
       blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_,
-      sprites_, lineDraws_, lineDrawCounts_,
+      sprites_, spriteSlots_, lineDraws_, lineDrawCounts_,
       impostorInfo_, impostorRows_, impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -231,6 +236,7 @@ class CrowdRenderer {
     VkBufferView vertices, verticesUint, palettes;  // the mesh draws' (crowd.vert)
     VkBufferView slotsUint, skinned;                // after compute skinning (crowd_skinned.vert)
     VkBufferView statesUint, visibleUint, bucketInfoUint, impostorsUint;  // culling and the map pass
+    VkBufferView spriteSlots;  // crowd_pair.comp's, for the place pass
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light
@@ -245,7 +251,8 @@ class CrowdRenderer {
   float pointSpritePixels_ = 0.0f;  // options_.pointSpritePixels as the device allows
   std::uint32_t lineClasses_ = 0;   // line sprite classes (FarSpriteClassGpu) as the device allows
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
-  VkPipeline map_ = VK_NULL_HANDLE, place_ = VK_NULL_HANDLE;  // with cull_'s layout and sets
+  // With cull_'s layout and sets: the map pass and the sprites' pair and place passes.
+  VkPipeline map_ = VK_NULL_HANDLE, pair_ = VK_NULL_HANDLE, place_ = VK_NULL_HANDLE;
   // draw_'s layout, unskinned vertex shader (vertex-shader skinning only: compute skinning's
   // draw is pass-through already). Each mode creates only its own pipelines.
   VkPipeline passThrough_ = VK_NULL_HANDLE;

@@ -259,7 +259,8 @@ struct CrowdFrameGpu {
                         // w (the shadow pass's frame) the smallest impostor quad that casts a
                         // shadow (ImpostorQuadGpu.size.z; 0 in the colour pass's)
   vec4 viewport;        // x, y this pass's viewport size, z, w its offset in the framebuffer (pixels)
-  uvec4 sprites;        // x the line classes in use (FarSpriteClassGpu; 0: every sprite a point)
+  uvec4 sprites;        // x the line classes in use (FarSpriteClassGpu; 0: every sprite a point),
+                        // y 1: neighbours paired (crowd_pair.comp)
 };
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 
@@ -267,10 +268,11 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 // screen: class c < CrowdFrameGpu.sprites.x is drawn as a wide line of width c + 2 pixels
 // (crowd_impostor_line.vert: lavapipe rasterizes a line as one rectangle, the covered part's
 // width by its height rather than a point's square), one draw per class; the class after the
-// last is drawn as point sprites (wider than any line, or every sprite without lines). Per
-// (archetype, class): the map pass counts its members (and gives each its rank, in
-// ImpostorQuadGpu.tile.zw); finalize sets where the class starts in the archetype's impostor
-// draw list (from the end: the classes in order); crowd_place.comp puts each member there.
+// last is drawn as point sprites (wider than any line, or every sprite without lines). The map
+// pass flags the sprites (ImpostorQuadGpu.tile.z); per (archetype, class) crowd_pair.comp counts
+// the members (a pair of neighbours drawn as one line counts once) and gives each its rank;
+// finalize sets where the class starts in the archetype's impostor draw list (from the end: the
+// classes in order); crowd_place.comp puts each member there.
 #define VANTAGE_MAX_LINE_CLASSES 48u
 #define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
 struct FarSpriteClassGpu {
@@ -335,7 +337,7 @@ struct ImpostorQuadGpu {
   vec4 size;    // x width, y height (world), z the frame's side on this frame's screen (pixels;
                 // +inf where it reaches behind the camera)
   uvec4 tile;   // x atlas row (the key pose), y the tint as packed RGBA8, sRGB-encoded like the atlas,
-                // z 1 + its sprite class (FarSpriteClassGpu; 0: drawn as a quad), w its rank there
+                // z 1: drawn as a sprite (FarSpriteClassGpu), 0: as a quad
 };
 VANTAGE_CHECK_LAYOUT(ImpostorQuadGpu, 48);
 

@@ -1,0 +1,87 @@
+#version 460
+// Per visible character, after the map pass: the far characters it made sprites are classed by
+// their width on screen (FarSpriteClassGpu) and counted, for finalize to lay the classes out.
+// Neighbours 2k and 2k + 1 (seats side by side in the stadium's layout) that are both sprites,
+// side by side on screen, become one line sprite as wide as both (fewer 4x4 blocks than two:
+// docs/PERFORMANCE.md, fill model): the even one's entry draws the pair, the odd one has none.
+// Culling's set and layout.
+#extension GL_GOOGLE_include_directive : require
+#include "vantage/gpu_types.h"
+
+layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
+
+layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
+layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
+layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
+layout(std430, set = 0, binding = 37) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
+// As texels (lavapipe loads a storage buffer lane by lane): states (3 each, info the third),
+// the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), tiles.
+layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
+layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
+layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;
+layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
+layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
+layout(set = 0, binding = 36) uniform samplerBuffer quadTexels;
+
+#include "vantage/impostor_sprite.glsl"
+
+// Instance i's slot this frame if it is a sprite (the map pass flagged it), else VANTAGE_NONE.
+uint spriteSlot(uint i) {
+  if (i >= frame.counts.x) return VANTAGE_NONE;
+  const uint s = texelFetch(stateTexelsUint, int(i) * 3 + 2).y;
+  if (s >= counters.visible.x || texelFetch(visibleTexels, int(s)).x != i) return VANTAGE_NONE;  // culled
+  const bool impostor = texelFetch(slotTexels, int(s)).y % VANTAGE_MAX_LODS == frame.options.x;
+  return impostor && texelFetch(quadTexelsUint, int(s) * 3 + 2).z != 0u ? s : VANTAGE_NONE;
+}
+
+// The tile's covered part of slot s's sprite on screen (pixels): lo, hi corners.
+void spritePart(uint s, out vec2 lo, out vec2 hi) {
+  const ImpostorQuadGpu q = ImpostorQuadGpu(texelFetch(quadTexels, int(s) * 3), texelFetch(quadTexels, int(s) * 3 + 1),
+                                            texelFetch(quadTexelsUint, int(s) * 3 + 2));
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
+  vec4 center;
+  vec2 halfSize;
+  impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
+  const vec2 c = (center.xy / center.w + 1.0) * 0.5 * frame.viewport.xy;
+  lo = c - halfSize;
+  hi = c + halfSize;
+}
+
+// Whether instances 2k and 2k + 1 (slots a, b) make a pair: pairs on (CrowdFrameGpu.sprites.y),
+// both sprites, side by side (together at most 1.3 times as wide as the two summed, at most 1.3
+// times as tall as the taller), within the widest line class; the same answer from either slot.
+// Where the two overlap on screen the split between them (crowd_impostor_line.frag) cuts what
+// reaches across it: a hand or an arm of a far character. `self`: this invocation's slot (a or
+// b); `width`: its line's, the pair's or its own.
+bool pairs(uint a, uint b, uint self, out float width) {
+  vec2 loA, hiA, loB, hiB;
+  spritePart(self, loA, hiA);
+  width = hiA.x - loA.x;
+  if (a == VANTAGE_NONE || b == VANTAGE_NONE || frame.sprites.y == 0u) return false;
+  spritePart(self == a ? b : a, loB, hiB);
+  const vec2 size = max(hiA, hiB) - min(loA, loB), sizeA = hiA - loA, sizeB = hiB - loB;
+  const bool paired = size.x <= 1.3 * (sizeA.x + sizeB.x) && size.y <= 1.3 * max(sizeA.y, sizeB.y) &&
+                      size.x < float(frame.sprites.x);
+  if (paired) width = size.x;
+  return paired;
+}
+
+void main() {
+  const uint slot = gl_GlobalInvocationID.x;
+  if (slot >= counters.visible.x) return;
+  const uint index = texelFetch(slotTexels, int(slot)).x;
+  if (spriteSlot(index) != slot) return;  // not a sprite
+  const uint even = index & ~1u;
+  const uint a = spriteSlot(even), b = spriteSlot(even + 1u);
+  float width;
+  const bool paired = pairs(a, b, slot, width);
+  if (paired && index != even) {  // drawn by its neighbour's entry
+    spriteSlots[slot] = uvec4(0u, 0u, VANTAGE_NONE, 0u);
+    return;
+  }
+  // Class c: narrower than c + 1 pixels (NaN: a point).
+  const uint c = width < float(frame.sprites.x) ? uint(width) : frame.sprites.x;
+  const uint archetype = texelFetch(slotTexels, int(slot)).y / VANTAGE_MAX_LODS;
+  const uint rank = atomicAdd(sprites[archetype * VANTAGE_SPRITE_CLASSES + c].count, 1u);
+  spriteSlots[slot] = uvec4(c + 1u, rank, paired ? b : VANTAGE_NONE, 0u);
+}
