@@ -11,7 +11,7 @@
 layout(local_size_x = 1) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
-layout(std430, set = 0, binding = 1) buffer Buckets { DrawCommandGpu buckets[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Buckets { DrawCommandGpu buckets[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Draws { DrawCommandGpu draws[]; };
 layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawCommandGpu impostorDraws[]; };
@@ -25,8 +25,8 @@ layout(std430, set = 0, binding = 8) writeonly buffer LineDraws { DrawCommandGpu
 layout(std430, set = 0, binding = 9) buffer LineDrawCounts { uint lineDrawCounts[]; };
 
 // Archetype a's sprite classes, in order, at the end of its impostor bucket b's draw-list entries
-// (the quads fill them from the start); returns how many sprites it has.
-uint placeSprites(uint a, uint b) {
+// (the quads fill them from the start); the classes count entries (a pair is one).
+void placeSprites(uint a, uint b) {
   const uint lines = frame.sprites.x, archetypes = frame.counts.y / VANTAGE_MAX_LODS;
   uint total = 0u;
   for (uint c = 0u; c <= lines; ++c) total += sprites[a * VANTAGE_SPRITE_CLASSES + c].count;
@@ -38,15 +38,14 @@ uint placeSprites(uint a, uint b) {
       lineDraws[c * archetypes + lineDrawCounts[c]++] = DrawCommandGpu(2u * count, 1u, 2u * first, 0, 0u);
     first += count;
   }
-  return total;
 }
 
 void main() {
   uint n = 0u, m = 0u, p = 0u, s = 0u;
   for (uint c = 0u; c < frame.sprites.x; ++c) lineDrawCounts[c] = 0u;
   for (uint b = 0u; b < frame.counts.y; ++b) {
-    if (b % VANTAGE_MAX_LODS == frame.options.x) buckets[b].firstIndex = placeSprites(b / VANTAGE_MAX_LODS, b);
-    if (b % VANTAGE_MAX_LODS == frame.options.x && buckets[b].firstIndex != 0u) {
+    if (b % VANTAGE_MAX_LODS == frame.options.x) {
+      placeSprites(b / VANTAGE_MAX_LODS, b);
       const FarSpriteClassGpu points = sprites[(b / VANTAGE_MAX_LODS) * VANTAGE_SPRITE_CLASSES + frame.sprites.x];
       if (points.count != 0u) pointDraws[p++] = DrawCommandGpu(points.count, 1u, points.first, 0, 0u);
       // The shadow casters among them: the archetype's caster region (after the buckets').

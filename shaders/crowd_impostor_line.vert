@@ -1,7 +1,7 @@
 #version 460
 // Far characters as line sprites (FarSpriteClassGpu): a wide line through the middle of the
 // tile's covered part, from half a pixel below it to half a pixel above; the draw's line width
-// (its class) is at least a pixel wider than the part. lavapipe rasterizes the line as one
+// (its class) is at least a pixel wider than the part (a pair's: than both parts together). lavapipe rasterizes the line as one
 // rectangle, which a point sprite's square exceeds by the part's height less its width. A pair
 // of neighbours (crowd_pair.comp) is one line around both parts, the fragment shader choosing
 // the member by x. Two vertices per draw-list entry (x the partner's slot or VANTAGE_NONE, y the
@@ -59,7 +59,7 @@ void main() {
   const uvec2 entry = texelFetch(drawListTexels, gl_VertexIndex >> 1).xy;
   const bool pair = entry.x != VANTAGE_NONE;
   Member a = member(entry.y);
-  Member b = member(pair ? entry.x : entry.y);
+  Member b = pair ? member(entry.x) : a;
   if (b.part.x < a.part.x) {
     const Member t = a;
     a = b;

@@ -130,7 +130,8 @@ void main() {
   }
   slots[slot].info = uvec4(index, bucket, first, count);
   if (push.skinnedCapacity != 0u && !impostor && first == VANTAGE_NONE) return;
-  if (sprite) {  // listed by crowd_place.comp, once classed and placed
+  if (sprite) {  // listed by crowd_place.comp, once classed and placed; counted (characters) here
+    atomicAdd(buckets[bucket].firstIndex, 1u);
     // Those large enough to cast a shadow again, in the archetype's caster region, for the
     // shadow pass (the others' shadows fall a pixel or two beside them: CrowdRenderOptions).
     if (pixels >= push.shadowPixels) {

@@ -48,20 +48,24 @@ void spritePart(uint s, out vec2 lo, out vec2 hi) {
 }
 
 // Whether instances 2k and 2k + 1 (slots a, b) make a pair: pairs on (CrowdFrameGpu.sprites.y),
-// both sprites, side by side (together at most 1.3 times as wide as the two summed, at most 1.3
-// times as tall as the taller), within the widest line class; the same answer from either slot.
+// both sprites, side by side (together at most 1.3 times as wide as the two summed, their centres
+// at least half the narrower apart, at most 1.3 times as tall as the taller), within the widest
+// line class; the same answer from either slot.
 // Where the two overlap on screen the split between them (crowd_impostor_line.frag) cuts what
 // reaches across it: a hand or an arm of a far character. `self`: this invocation's slot (a or
 // b); `width`: its line's, the pair's or its own.
 bool pairs(uint a, uint b, uint self, out float width) {
+  const bool both = a != VANTAGE_NONE && b != VANTAGE_NONE && frame.sprites.y != 0u;
+  // Each part computed the same way from either slot: a first, then b.
   vec2 loA, hiA, loB, hiB;
-  spritePart(self, loA, hiA);
-  width = hiA.x - loA.x;
-  if (a == VANTAGE_NONE || b == VANTAGE_NONE || frame.sprites.y == 0u) return false;
-  spritePart(self == a ? b : a, loB, hiB);
-  const vec2 size = max(hiA, hiB) - min(loA, loB), sizeA = hiA - loA, sizeB = hiB - loB;
-  const bool paired = size.x <= 1.3 * (sizeA.x + sizeB.x) && size.y <= 1.3 * max(sizeA.y, sizeB.y) &&
-                      size.x < float(frame.sprites.x);
+  spritePart(both ? a : self, loA, hiA);
+  spritePart(both ? b : self, loB, hiB);
+  const vec2 sizeA = hiA - loA, sizeB = hiB - loB, size = max(hiA, hiB) - min(loA, loB);
+  width = self == b ? sizeB.x : sizeA.x;
+  // Side by side: their centres at least half the narrower apart (not one behind the other).
+  const float apart = abs((loA.x + hiA.x) - (loB.x + hiB.x)) * 0.5;
+  const bool paired = both && size.x <= 1.3 * (sizeA.x + sizeB.x) && apart >= 0.5 * min(sizeA.x, sizeB.x) &&
+                      size.y <= 1.3 * max(sizeA.y, sizeB.y) && size.x < float(frame.sprites.x);
   if (paired) width = size.x;
   return paired;
 }

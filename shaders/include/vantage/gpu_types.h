@@ -211,8 +211,8 @@ VANTAGE_CHECK_LAYOUT(StencilGpu, 144);
 
 // VkDrawIndexedIndirectCommand, as the GPU writes it. In the per-bucket records of the impostor
 // level, instanceCount counts the characters drawn as quads (the map pass: they fill the
-// bucket's draw-list entries from the start), firstIndex those drawn as sprites (finalize's
-// total of FarSpriteClassGpu.count: they fill the entries from the end), and vertexOffset the
+// bucket's draw-list entries from the start), firstIndex those drawn as sprites (the map pass;
+// their entries, FarSpriteClassGpu, fill the bucket's entries from the end), and vertexOffset the
 // sprites that cast a shadow (CrowdCullPush.shadowPixels), listed again in the archetype's caster
 // region of the draw list (after the buckets' regions, one per archetype). The point and line
 // records finalize writes are VkDrawIndirectCommands in the first four fields.
@@ -276,7 +276,7 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 #define VANTAGE_MAX_LINE_CLASSES 48u
 #define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
 struct FarSpriteClassGpu {
-  uint count;  // members (map pass)
+  uint count;  // entries: characters, a pair counting once (crowd_pair.comp)
   uint first;  // draw-list entry of the first (finalize)
 };
 VANTAGE_CHECK_LAYOUT(FarSpriteClassGpu, 8);

@@ -1,5 +1,5 @@
 // A far character's place on this frame's screen, from its ImpostorQuadGpu: what the impostors'
-// vertex shaders draw and what the map pass sorts sprites by (their width). Needs: tileTexels
+// vertex shaders draw and what crowd_pair.comp classes and pairs sprites by. Needs: tileTexels
 // (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu).
 
 // The quad's horizontal axis, facing `toCamera` (the quad turns about +Y only).
