@@ -15,15 +15,12 @@ layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGp
 layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
 layout(std430, set = 0, binding = 37) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
 // As texels (lavapipe loads a storage buffer lane by lane): states (3 each, info the third),
-// the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), tiles.
+// the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), sprites' parts.
 layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
-layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
 layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
-layout(set = 0, binding = 36) uniform samplerBuffer quadTexels;
-
-#include "vantage/impostor_sprite.glsl"
+layout(set = 0, binding = 40) uniform samplerBuffer spritePartTexels;  // the map pass's
 
 // Instance i's slot this frame if it is a sprite (the map pass flagged it), else VANTAGE_NONE.
 uint spriteSlot(uint i) {
@@ -34,17 +31,11 @@ uint spriteSlot(uint i) {
   return impostor && texelFetch(quadTexelsUint, int(s) * 3 + 2).z != 0u ? s : VANTAGE_NONE;
 }
 
-// The tile's covered part of slot s's sprite on screen (pixels): lo, hi corners.
+// The tile's covered part of slot s's sprite on screen (pixels): lo, hi corners (the map pass).
 void spritePart(uint s, out vec2 lo, out vec2 hi) {
-  const ImpostorQuadGpu q = ImpostorQuadGpu(texelFetch(quadTexels, int(s) * 3), texelFetch(quadTexels, int(s) * 3 + 1),
-                                            texelFetch(quadTexelsUint, int(s) * 3 + 2));
-  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-  vec4 center;
-  vec2 halfSize;
-  impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
-  const vec2 c = (center.xy / center.w + 1.0) * 0.5 * frame.viewport.xy;
-  lo = c - halfSize;
-  hi = c + halfSize;
+  const vec4 part = texelFetch(spritePartTexels, int(s));
+  lo = part.xy;
+  hi = part.zw;
 }
 
 // Whether instances 2k and 2k + 1 (slots a, b) make a pair: pairs on (CrowdFrameGpu.sprites.y),
@@ -56,7 +47,7 @@ void spritePart(uint s, out vec2 lo, out vec2 hi) {
 // b); `width`: its line's, the pair's or its own.
 bool pairs(uint a, uint b, uint self, out float width) {
   const bool both = a != VANTAGE_NONE && b != VANTAGE_NONE && frame.sprites.y != 0u;
-  // Each part computed the same way from either slot: a first, then b.
+  // The same parts in the same order from either slot: a, then b.
   vec2 loA, hiA, loB, hiB;
   spritePart(both ? a : self, loA, hiA);
   spritePart(both ? b : self, loB, hiB);

@@ -228,7 +228,8 @@ CrowdRenderer::~CrowdRenderer() {
                          texels_.waveSamplesUint, texels_.impostorRows, texels_.drawList, texels_.quads,
                          texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
                          texels_.palettes, texels_.slotsUint, texels_.skinned, texels_.statesUint,
-                         texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint, texels_.spriteSlots})
+                         texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint, texels_.spriteSlots,
+                         texels_.spriteParts})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -339,6 +340,8 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                           MemoryDomain::kDevice);
   spriteSlots_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(glm::uvec4), kStorage | kTexels,
                         MemoryDomain::kDevice);
+  spriteParts_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(glm::vec4), kStorage | kTexels,
+                        MemoryDomain::kDevice);
   sprites_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_SPRITE_CLASSES} * sizeof(gpu::FarSpriteClassGpu),
                     kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDevice);
   lineDraws_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_MAX_LINE_CLASSES} * sizeof(gpu::DrawCommandGpu),
@@ -396,6 +399,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
   texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
   texels_.spriteSlots = gpu::createTexelView(dev, spriteSlots_, kUints);
+  texels_.spriteParts = gpu::createTexelView(dev, spriteParts_, kFloats);
 }
 
 void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
@@ -423,7 +427,7 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
            {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs},
            {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}, {29, kTexelBuffer, kCs}, {30, kTexelBuffer, kCs},
-           {36, kTexelBuffer, kCs}, {37, kSsbo, kCs}, {38, kTexelBuffer, kCs}},
+           {37, kSsbo, kCs}, {38, kTexelBuffer, kCs}, {39, kSsbo, kCs}, {40, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
   // The map and place passes read and write what culling's set holds: the same layout and sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
@@ -596,7 +600,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
         .texelsAt(27, texels_.tiles).ssbo(sprites_).texelsAt(29, texels_.slotsUint)
         .texelsAt(30, texels_.quadsUint)
-        .texelsAt(36, texels_.quads).ssboAt(37, spriteSlots_).texelsAt(38, texels_.spriteSlots).write(dev);
+        .ssboAt(37, spriteSlots_).texelsAt(38, texels_.spriteSlots).ssboAt(39, spriteParts_)
+        .texelsAt(40, texels_.spriteParts).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
@@ -878,7 +883,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &spriteSlots_, &lineDraws_,
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &spriteSlots_, &spriteParts_, &lineDraws_,
                           &lineDrawCounts_, &impostorInfo_,
                           &impostorRows_, &impostorTiles_, &impostorQuads_, &quadIndices_})
     total += b->size();
