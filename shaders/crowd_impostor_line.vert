@@ -38,20 +38,15 @@ struct Member {
 };
 
 Member member(uint slot) {
-  const ImpostorQuadGpu q = impostorQuad(slot);
-  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-  vec4 rect;
-  vec2 lo, hi;
-  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
+  const ImpostorOnScreen s = impostorOnScreen(slot, vec2(textureSize(atlasForSize, 0)));
+  const vec2 center = impostorViewportPixels(s.clip) + frame.viewport.zw;  // in the framebuffer
   Member m;
-  vec2 halfSize;
-  impostorSprite(q, rect, impostorRight(toCamera), m.clip, halfSize);
-  const vec2 center = (m.clip.xy / m.clip.w + 1.0) * 0.5 * frame.viewport.xy + frame.viewport.zw;
-  m.tile = vec4(lo, hi);
-  m.part = vec4(center, vec2(0.5) / max(halfSize, vec2(1e-3)));
-  m.tint = impostorTint(q);
-  m.lo = center - halfSize;
-  m.hi = center + halfSize;
+  m.tile = s.tile;
+  m.part = vec4(center, vec2(0.5) / max(s.halfSize, vec2(1e-3)));
+  m.tint = s.tint;
+  m.lo = center - s.halfSize;
+  m.hi = center + s.halfSize;
+  m.clip = s.clip;
   return m;
 }
 

@@ -26,20 +26,13 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list
   // (in the shadow pass, its casters': crowd_map.comp).
-  const ImpostorQuadGpu q = impostorQuad(texelFetch(drawListTexels, gl_VertexIndex).y);
-  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-  const vec3 right = impostorRight(toCamera);
-  vec4 rect;
-  vec2 lo, hi;
-  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
+  const ImpostorOnScreen s = impostorOnScreen(texelFetch(drawListTexels, gl_VertexIndex).y,
+                                              vec2(textureSize(atlasForSize, 0)));
   // The square around the part of the frame the tile covers.
-  vec4 c;
-  vec2 halfSize;
-  impostorSprite(q, rect, right, c, halfSize);
-  const float side = 2.0 * max(halfSize.x, halfSize.y) + 1.0;  // a pixel more: no gaps at the edges
+  const float side = 2.0 * max(s.halfSize.x, s.halfSize.y) + 1.0;  // a pixel more: no gaps at the edges
   gl_PointSize = side;
-  outScale = vec2(side) / max(2.0 * halfSize, vec2(1e-3));
-  outTile = vec4(lo, hi);
-  outTint = impostorTint(q);
-  gl_Position = c;
+  outScale = vec2(side) / max(2.0 * s.halfSize, vec2(1e-3));
+  outTile = s.tile;
+  outTint = s.tint;
+  gl_Position = s.clip;
 }

@@ -42,7 +42,7 @@ layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
 layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
 // A sprite's covered part on screen (pixels: lo.xy, hi.xy), for crowd_pair.comp.
-layout(std430, set = 0, binding = 39) writeonly buffer SpriteParts { vec4 spriteParts[]; };
+layout(std430, set = 0, binding = 33) writeonly buffer SpriteParts { vec4 spriteParts[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
@@ -125,7 +125,7 @@ void main() {
       vec4 center;
       vec2 halfSize;
       impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
-      const vec2 c = (center.xy / center.w + 1.0) * 0.5 * frame.viewport.xy;
+      const vec2 c = impostorViewportPixels(center);
       spriteParts[slot] = vec4(c - halfSize, c + halfSize);
     }
   } else {

@@ -13,14 +13,14 @@ layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
 layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
-layout(std430, set = 0, binding = 37) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
+layout(std430, set = 0, binding = 31) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
 // As texels (lavapipe loads a storage buffer lane by lane): states (3 each, info the third),
 // the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), sprites' parts.
 layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
 layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
-layout(set = 0, binding = 40) uniform samplerBuffer spritePartTexels;  // the map pass's
+layout(set = 0, binding = 34) uniform samplerBuffer spritePartTexels;  // the map pass's
 
 // Instance i's slot this frame if it is a sprite (the map pass flagged it), else VANTAGE_NONE.
 uint spriteSlot(uint i) {

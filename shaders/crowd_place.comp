@@ -15,7 +15,7 @@ layout(std430, set = 0, binding = 28) readonly buffer Sprites { FarSpriteClassGp
 // texel each, ImpostorQuadGpu three (tile the third).
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
 layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
-layout(set = 0, binding = 38) uniform usamplerBuffer spriteSlotTexels;  // crowd_pair.comp's
+layout(set = 0, binding = 32) uniform usamplerBuffer spriteSlotTexels;  // crowd_pair.comp's
 
 void main() {
   const uint slot = gl_GlobalInvocationID.x;

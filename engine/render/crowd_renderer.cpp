@@ -427,9 +427,10 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
            {19, kTexelBuffer, kCs}, {20, kTexelBuffer, kCs}, {21, kTexelBuffer, kCs}, {22, kTexelBuffer, kCs},
            {23, kTexelBuffer, kCs}, {24, kTexelBuffer, kCs}, {25, kTexelBuffer, kCs}, {26, kTexelBuffer, kCs},
            {27, kTexelBuffer, kCs}, {28, kSsbo, kCs}, {29, kTexelBuffer, kCs}, {30, kTexelBuffer, kCs},
-           {37, kSsbo, kCs}, {38, kTexelBuffer, kCs}, {39, kSsbo, kCs}, {40, kTexelBuffer, kCs}},
+           {31, kSsbo, kCs}, {32, kTexelBuffer, kCs}, {33, kSsbo, kCs}, {34, kTexelBuffer, kCs}},
           sizeof(gpu::CrowdCullPush), shaders::crowd_cull_comp);
-  // The map and place passes read and write what culling's set holds: the same layout and sets.
+  // The map, pair and place passes read and write what culling's set holds: the same layout and
+  // sets.
   map_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_map_comp, ctx_.pipelineCache());
   place_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_place_comp, ctx_.pipelineCache());
   pair_ = gpu::createComputePipeline(dev, cull_.layout, shaders::crowd_pair_comp, ctx_.pipelineCache());
@@ -600,8 +601,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
         .texelsAt(27, texels_.tiles).ssbo(sprites_).texelsAt(29, texels_.slotsUint)
         .texelsAt(30, texels_.quadsUint)
-        .ssboAt(37, spriteSlots_).texelsAt(38, texels_.spriteSlots).ssboAt(39, spriteParts_)
-        .texelsAt(40, texels_.spriteParts).write(dev);
+        .ssbo(spriteSlots_).texelsAt(32, texels_.spriteSlots).ssbo(spriteParts_)
+        .texelsAt(34, texels_.spriteParts).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)

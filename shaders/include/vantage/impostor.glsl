@@ -37,3 +37,24 @@ void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rec
 vec3 impostorTint(ImpostorQuadGpu q) {
   return mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
 }
+
+// The sprite (point or line) of the impostor in `slot` on this frame's screen: its tile's uv
+// corners (lo.xy, hi.xy), the covered part's centre (clip space) and half size (pixels), its tint.
+// Needs what impostorTile and impostorTint need.
+struct ImpostorOnScreen {
+  vec4 tile, clip;
+  vec2 halfSize;
+  vec3 tint;
+};
+ImpostorOnScreen impostorOnScreen(uint slot, vec2 atlasSize) {
+  const ImpostorQuadGpu q = impostorQuad(slot);
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
+  vec4 rect;
+  vec2 lo, hi;
+  impostorTile(q, toCamera, atlasSize, rect, lo, hi);
+  ImpostorOnScreen s;
+  impostorSprite(q, rect, impostorRight(toCamera), s.clip, s.halfSize);
+  s.tile = vec4(lo, hi);
+  s.tint = impostorTint(q);
+  return s;
+}

@@ -38,3 +38,6 @@ void impostorSprite(ImpostorQuadGpu q, vec4 rect, vec3 right, out vec4 center, o
   const vec2 c = center.xy / center.w;
   halfSize = vec2(length((r.xy / r.w - c) * pixels), length((t.xy / t.w - c) * pixels));
 }
+
+// A clip-space point's place in the viewport (pixels, y down).
+vec2 impostorViewportPixels(vec4 clip) { return (clip.xy / clip.w + 1.0) * 0.5 * frame.viewport.xy; }
