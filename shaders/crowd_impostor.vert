@@ -35,11 +35,15 @@ void main() {
 
   const vec2 corners[4] = vec2[4](vec2(0.0, 1.0), vec2(1.0, 1.0), vec2(1.0, 0.0), vec2(0.0, 0.0));
   const vec2 corner = corners[uint(gl_VertexIndex) % 4u];  // x right, y down
-  vec4 rect;
-  vec2 lo, hi;
-  impostorTile(q, toCamera, vec2(textureSize(atlasForSize, 0)), rect, lo, hi);
+  const uint bin = impostorYawBin(q, toCamera);
+  const vec4 rect = impostorCoveredRect(q, bin);
+  const vec3 right = impostorRight(toCamera);
+  vec4 center;  // unused: the quad's corners are placed below
+  vec2 halfSize, lo, hi;
+  impostorSprite(q, rect, right, center, halfSize);
+  impostorTile(q, bin, rect, halfSize, vec2(textureSize(atlasForSize, 0)), lo, hi);
   // The quad spans the part of the frame the tile covers.
-  const vec3 world = impostorPoint(q, impostorRight(toCamera), mix(rect.xy, rect.zw, corner));
+  const vec3 world = impostorPoint(q, right, mix(rect.xy, rect.zw, corner));
   outUv = mix(lo, hi, corner);
   outTint = impostorTint(q);
   gl_Position = frame.viewProj * vec4(world, 1.0);

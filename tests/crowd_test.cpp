@@ -299,6 +299,26 @@ TEST(ImpostorAtlas, CoveredTileRectBoundsTheTexelsWithAnyAlpha) {
   EXPECT_EQ(render::coveredTileRect(tile, kStride, kTile), glm::vec4(0.0f, 1.0f, 6.0f, 8.0f) / float(kTile));
 }
 
+
+// A smaller atlas level: each texel the mean of a 2x2 block, its colour weighted by alpha, so a
+// transparent texel's colour never tints the character's edge; a block without alpha stays empty.
+TEST(ImpostorAtlas, HalvingAveragesBlocksWeightingColourByAlpha) {
+  // 4 x 2 texels: the left block half covered by red and blue, the right one empty but coloured.
+  std::vector<std::uint8_t> rgba(4 * 2 * 4, 0);
+  auto texel = [&](std::uint32_t x, std::uint32_t y, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a) {
+    std::uint8_t* t = &rgba[(y * 4 + x) * 4];
+    t[0] = r, t[1] = g, t[2] = b, t[3] = a;
+  };
+  texel(0, 0, 255, 0, 0, 255);
+  texel(1, 0, 0, 0, 255, 85);
+  texel(0, 1, 0, 255, 0, 0);  // green without alpha: no colour in the mean
+  texel(2, 0, 200, 200, 200, 0);
+  const std::vector<std::uint8_t> half = render::halveRgba8(rgba, 4, 2);
+  ASSERT_EQ(half.size(), 2u * 1u * 4u);
+  // (255 * 255 + 0 * 85) / 340 = 191; blue 255 * 85 / 340 = 64; alpha (255 + 85) / 4 = 85.
+  EXPECT_EQ(std::vector<int>(half.begin(), half.begin() + 4), (std::vector<int>{191, 0, 64, 85}));
+  EXPECT_EQ(std::vector<int>(half.begin() + 4, half.end()), (std::vector<int>{0, 0, 0, 0}));
+}
 // Far characters: the key pose culling chose for each impostor is the CPU reference's
 // (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
 // character's placement, with the frame's size on screen (what the shadow pass compares with

@@ -1,6 +1,7 @@
 #include "render/impostor_atlas.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "anim/pose.h"
@@ -51,7 +52,28 @@ glm::vec4 coveredTileRect(const std::uint8_t* tile, std::size_t stride, std::uin
   return glm::vec4(float(x0), float(y0), float(x1), float(y1)) / float(tileSize);
 }
 
+std::vector<std::uint8_t> halveRgba8(std::span<const std::uint8_t> rgba, std::uint32_t width,
+                                     std::uint32_t height) {
+  assert(width % 2 == 0 && height % 2 == 0 && rgba.size() == std::size_t{width} * height * 4);
+  const std::uint32_t w = width / 2, h = height / 2;
+  std::vector<std::uint8_t> out(std::size_t{w} * h * 4);
+  for (std::uint32_t y = 0; y < h; ++y)
+    for (std::uint32_t x = 0; x < w; ++x) {
+      std::uint32_t alpha = 0, color[3] = {0, 0, 0};
+      for (std::uint32_t k = 0; k < 4; ++k) {
+        const std::uint8_t* t = &rgba[((std::size_t{2 * y + k / 2}) * width + 2 * x + k % 2) * 4];
+        alpha += t[3];
+        for (int c = 0; c < 3; ++c) color[c] += std::uint32_t{t[c]} * t[3];
+      }
+      std::uint8_t* o = &out[(std::size_t{y} * w + x) * 4];
+      for (int c = 0; c < 3; ++c) o[c] = alpha ? std::uint8_t((color[c] + alpha / 2) / alpha) : 0;
+      o[3] = std::uint8_t((alpha + 2) / 4);
+    }
+  return out;
+}
+
 ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uint32_t tileSize) {
+  assert(tileSize % (1u << (VANTAGE_IMPOSTOR_LEVELS - 1)) == 0);
   ImpostorAtlas atlas;
   atlas.tileSize = tileSize;
   for (const Archetype& a : crowd.archetypes) {
@@ -109,8 +131,18 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
       atlas.tiles.push_back({coveredTileRect(&pixels[(std::size_t{row} * tileSize * width + bin * tileSize) * 4],
                                              std::size_t{width} * 4, tileSize)});
   if (atlas.tiles.empty()) atlas.tiles.push_back({glm::vec4(0.5f)});  // no key poses: a buffer all the same
+  // The levels side by side: level l (width >> l, height >> l) from x = 2 * width * (1 - 2^-l).
+  const std::uint32_t packedWidth = 2 * width - (width >> (VANTAGE_IMPOSTOR_LEVELS - 1));
+  std::vector<std::uint8_t> packed(std::size_t{packedWidth} * height * 4, 0);
+  std::vector<std::uint8_t> level = std::move(pixels);
+  for (std::uint32_t l = 0, x0 = 0; l < VANTAGE_IMPOSTOR_LEVELS; x0 += width >> l, ++l) {
+    if (l > 0) level = halveRgba8(level, width >> (l - 1), height >> (l - 1));
+    for (std::uint32_t y = 0; y < (height >> l); ++y)
+      std::copy_n(level.begin() + std::size_t{y} * (width >> l) * 4, (width >> l) * 4,
+                  packed.begin() + (std::size_t{y} * packedWidth + x0) * 4);
+  }
   // Sampled as stored: the impostor shader tints and writes encoded colour (vantage/srgb.glsl).
-  atlas.image = gpu::uploadImageRgba8(ctx, width, height, pixels, VK_FORMAT_R8G8B8A8_UNORM);
+  atlas.image = gpu::uploadImageRgba8(ctx, packedWidth, height, packed, VK_FORMAT_R8G8B8A8_UNORM);
   return atlas;
 }
 

@@ -2,9 +2,17 @@
 // rendered at start-up with CharacterRenderer from the character itself (lit as the crowd is),
 // transparent around the character. crowd_impostor.vert picks a character's tile from its
 // dominant key pose and the direction it is seen from, and draws only the tile's covered part.
+//
+// The image holds the tiles at VANTAGE_IMPOSTOR_LEVELS sizes side by side (levels, not mipmaps:
+// the sampler reads one level with nearest texels and no level selection): level l's tiles are
+// tileSize / 2^l texels, its block of columns x rowCount tiles starts 2 - 2^(1 - l) level-0
+// widths from the left (0, 1, 1.5, 1.75). A far character a few pixels tall reads the level
+// nearest its size (vantage/impostor.glsl): each texel an average of the level-0 texels it
+// covers, so it neither sparkles as the camera moves nor scatters its reads over a large tile.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "crowd/crowd.h"
@@ -14,7 +22,7 @@
 namespace vantage::render {
 
 struct ImpostorAtlas {
-  gpu::Image image;                                 // RGBA8 UNORM holding sRGB-encoded texels
+  gpu::Image image;                                 // RGBA8 UNORM holding sRGB-encoded texels, all levels
   std::uint32_t tileSize = 64, columns = VANTAGE_IMPOSTOR_YAW_BINS, rowCount = 0;
   std::vector<gpu::ImpostorArchetypeGpu> archetypes;  // per archetype: its first row
   std::vector<gpu::ImpostorRowGpu> rows;              // per row (key pose): the tiles' frame
@@ -25,6 +33,13 @@ struct ImpostorAtlas {
 // as fractions of the tile (ImpostorTileGpu::rect); an empty rect at the centre if none has.
 glm::vec4 coveredTileRect(const std::uint8_t* tile, std::size_t stride, std::uint32_t tileSize);
 
+// One level down: width / 2 x height / 2 texels (both even), each the mean of a 2x2 block with
+// its colour weighted by alpha (a transparent texel lends the block no colour); a block without
+// alpha is transparent black. `rgba` is width x height RGBA8, rows packed.
+std::vector<std::uint8_t> halveRgba8(std::span<const std::uint8_t> rgba, std::uint32_t width,
+                                     std::uint32_t height);
+
+// tileSize: a multiple of 2^(VANTAGE_IMPOSTOR_LEVELS - 1).
 ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uint32_t tileSize = 64);
 
 }  // namespace vantage::render

@@ -308,6 +308,9 @@ VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 // Far characters as camera-facing impostors: one atlas tile per (key pose, yaw bin), rendered
 // at start-up from the character itself (render/impostor_atlas.h).
 #define VANTAGE_IMPOSTOR_YAW_BINS 8u
+// The atlas holds its tiles at this many sizes side by side, each level half the one before
+// (64, 32, 16, 8 texels): an impostor reads the level nearest its size on screen.
+#define VANTAGE_IMPOSTOR_LEVELS 4u
 
 struct ImpostorArchetypeGpu {
   uvec4 rows;  // x first atlas row (one row per key pose), y atlas rows in all

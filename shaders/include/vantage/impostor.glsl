@@ -16,20 +16,34 @@ ImpostorQuadGpu impostorQuad(uint slot) {
 const vec4 kLeftOut = vec4(2.0, 2.0, 2.0, 1.0);
 bool impostorLeftOut(ImpostorQuadGpu q) { return q.size.z < frame.shadow.w; }
 
-// What shows an impostor quad from a camera: the atlas tile of the yaw bin the camera is seen in
-// from the character (character space faces +Z), in the row of its key pose, cut to the part the
-// character covers (ImpostorTileGpu). `rect`: that part in the quad's frame (x0, y0, x1, y1, y
-// down); lo, hi: its uv corners. Needs: the atlas's size (texels).
-void impostorTile(ImpostorQuadGpu q, vec3 toCamera, vec2 atlasSize, out vec4 rect, out vec2 lo, out vec2 hi) {
-  const uint bin = impostorYawBin(q, toCamera);
-  rect = impostorCoveredRect(q, bin);
-  const float rows = atlasSize.y / atlasSize.x * float(VANTAGE_IMPOSTOR_YAW_BINS);
-  const vec2 tileLo = vec2(float(bin), float(q.tile.x)) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
-  const vec2 tileSize = vec2(1.0) / vec2(float(VANTAGE_IMPOSTOR_YAW_BINS), rows);
-  // Half a texel inside the covered part, so no sample reaches the neighbouring tile.
-  const vec2 inset = vec2(0.5) / atlasSize;
-  lo = tileLo + rect.xy * tileSize + inset;
-  hi = tileLo + rect.zw * tileSize - inset;
+// The atlas's level-0 tiles' side (texels): its levels lie side by side, 2 - 2^(1 - levels)
+// level-0 widths in all (render/impostor_atlas.h).
+float impostorTileTexels(vec2 atlasSize) {
+  return atlasSize.x / (float(VANTAGE_IMPOSTOR_YAW_BINS) * (2.0 - exp2(1.0 - float(VANTAGE_IMPOSTOR_LEVELS))));
+}
+
+// The atlas level for a covered part `rect` (of a tile) shown `halfSize` pixels (half width, half
+// height) on screen: the smallest whose texels are still no larger than the pixels, on both axes.
+// Level 0 where the size is not finite or positive (a quad reaching behind the camera).
+uint impostorLevel(vec4 rect, vec2 halfSize, float tileTexels) {
+  const vec2 perPixel = (rect.zw - rect.xy) * tileTexels / max(2.0 * halfSize, vec2(1e-3));
+  const float p = min(perPixel.x, perPixel.y);
+  return p >= 2.0 ? uint(min(floor(log2(p)), float(VANTAGE_IMPOSTOR_LEVELS - 1u))) : 0u;
+}
+
+// What shows an impostor quad from a camera: the atlas tile of the yaw bin `bin` (impostorYawBin)
+// in the row of its key pose at the level for its size on screen (impostorLevel), cut to the
+// part `rect` the character covers (impostorCoveredRect). lo, hi: that part's uv corners, half a
+// texel inside the tile, so no sample reaches the neighbouring one. Needs: the atlas's size (texels).
+void impostorTile(ImpostorQuadGpu q, uint bin, vec4 rect, vec2 halfSize, vec2 atlasSize, out vec2 lo, out vec2 hi) {
+  const float t0 = impostorTileTexels(atlasSize);
+  const uint level = impostorLevel(rect, halfSize, t0);
+  const float t = t0 * exp2(-float(level));
+  const vec2 tileLo = vec2(t0 * float(VANTAGE_IMPOSTOR_YAW_BINS) * (2.0 - exp2(1.0 - float(level))) + float(bin) * t,
+                           float(q.tile.x) * t);
+  const vec2 inside = vec2(0.5), edge = vec2(t - 0.5);
+  lo = (tileLo + clamp(rect.xy * t + inside, inside, edge)) / atlasSize;
+  hi = (tileLo + clamp(rect.zw * t - inside, inside, edge)) / atlasSize;
 }
 
 // The quad's tint, sRGB-encoded as the atlas; the LOD colour while the viewer shows levels.
@@ -49,11 +63,12 @@ struct ImpostorOnScreen {
 ImpostorOnScreen impostorOnScreen(uint slot, vec2 atlasSize) {
   const ImpostorQuadGpu q = impostorQuad(slot);
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-  vec4 rect;
-  vec2 lo, hi;
-  impostorTile(q, toCamera, atlasSize, rect, lo, hi);
+  const uint bin = impostorYawBin(q, toCamera);
+  const vec4 rect = impostorCoveredRect(q, bin);
   ImpostorOnScreen s;
   impostorSprite(q, rect, impostorRight(toCamera), s.clip, s.halfSize);
+  vec2 lo, hi;
+  impostorTile(q, bin, rect, s.halfSize, atlasSize, lo, hi);
   s.tile = vec4(lo, hi);
   s.tint = impostorTint(q);
   return s;
