@@ -12,7 +12,6 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 // by lane, component by component, but fetches texels in vector code.
 layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 per entry
 layout(set = 0, binding = 2) uniform samplerBuffer quadTexels;
-layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
 layout(set = 0, binding = 4) uniform samplerBuffer tileTexels;
 layout(set = 0, binding = 5) uniform usamplerBuffer quadTexelsUint;
 
@@ -41,7 +40,7 @@ void main() {
   vec4 center;  // unused: the quad's corners are placed below
   vec2 halfSize, lo, hi;
   impostorSprite(q, rect, right, center, halfSize);
-  impostorTile(q, bin, rect, halfSize, vec2(textureSize(atlasForSize, 0)), lo, hi);
+  impostorTile(q, bin, rect, halfSize, lo, hi);
   // The quad spans the part of the frame the tile covers.
   const vec3 world = impostorPoint(q, right, mix(rect.xy, rect.zw, corner));
   outUv = mix(lo, hi, corner);

@@ -11,7 +11,6 @@ layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 // by lane, component by component, but fetches texels in vector code.
 layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 per entry
 layout(set = 0, binding = 2) uniform samplerBuffer quadTexels;
-layout(set = 0, binding = 3) uniform sampler2D atlasForSize;  // the atlas; only its size here
 layout(set = 0, binding = 4) uniform samplerBuffer tileTexels;
 layout(set = 0, binding = 5) uniform usamplerBuffer quadTexelsUint;
 
@@ -26,8 +25,7 @@ layout(location = 2) flat out vec3 outTint;   // sRGB-encoded, as the atlas
 void main() {
   // One vertex per character: firstVertex is where the bucket's points start in the draw list
   // (in the shadow pass, its casters': crowd_map.comp).
-  const ImpostorOnScreen s = impostorOnScreen(texelFetch(drawListTexels, gl_VertexIndex).y,
-                                              vec2(textureSize(atlasForSize, 0)));
+  const ImpostorOnScreen s = impostorOnScreen(texelFetch(drawListTexels, gl_VertexIndex).y);
   // The square around the part of the frame the tile covers.
   const float side = 2.0 * max(s.halfSize.x, s.halfSize.y) + 1.0;  // a pixel more: no gaps at the edges
   gl_PointSize = side;

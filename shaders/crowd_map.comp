@@ -41,8 +41,8 @@ layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
 layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
-// A sprite's covered part on screen (pixels: lo.xy, hi.xy), for crowd_pair.comp.
-layout(std430, set = 0, binding = 33) writeonly buffer SpriteParts { vec4 spriteParts[]; };
+// The sprites as this frame's camera sees them, for crowd_pair.comp and the line sprites.
+layout(std430, set = 0, binding = 33) writeonly buffer Sprites { FarSpriteGpu sprites[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {
@@ -53,6 +53,7 @@ mat4 instanceMatrix(uint index, int first) {
 #include "vantage/srgb.glsl"
 #include "vantage/view_space_texels.glsl"
 #include "vantage/stencil.glsl"
+#include "vantage/lod_colors.glsl"
 #include "vantage/impostor_sprite.glsl"
 
 // A far character's frame on screen: the side of its square in pixels (twice the height its top
@@ -120,13 +121,10 @@ void main() {
     q.size.z = pixels;
     q.tile.z = sprite ? 1u : 0u;  // crowd_pair.comp classes the sprites
     quads[slot] = q;
-    if (sprite) {  // its covered part on screen, as the sprites' vertex shaders place it
-      const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-      vec4 center;
-      vec2 halfSize;
-      impostorSprite(q, impostorCoveredRect(q, impostorYawBin(q, toCamera)), impostorRight(toCamera), center, halfSize);
-      const vec2 c = impostorViewportPixels(center);
-      spriteParts[slot] = vec4(c - halfSize, c + halfSize);
+    if (sprite) {  // as the sprites' vertex shaders place it (impostorOnScreen)
+      const ImpostorOnScreen s = impostorOnScreen(q);
+      const vec2 c = impostorViewportPixels(s.clip);
+      sprites[slot] = FarSpriteGpu(vec4(c - s.halfSize, c + s.halfSize), s.tile, vec4(s.tint, s.clip.z / s.clip.w));
     }
   } else {
     blendList[atomicAdd(counters.visible.z, 1u)] = slot;

@@ -15,12 +15,12 @@ layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGp
 layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
 layout(std430, set = 0, binding = 31) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
 // As texels (lavapipe loads a storage buffer lane by lane): states (3 each, info the third),
-// the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), sprites' parts.
+// the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), sprites (FarSpriteGpu: 3 each).
 layout(set = 0, binding = 23) uniform usamplerBuffer stateTexelsUint;
 layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;
 layout(set = 0, binding = 30) uniform usamplerBuffer quadTexelsUint;
-layout(set = 0, binding = 34) uniform samplerBuffer spritePartTexels;  // the map pass's
+layout(set = 0, binding = 34) uniform samplerBuffer spriteTexels;  // the map pass's FarSpriteGpu, 3 each
 
 // Instance i's slot this frame if it is a sprite (the map pass flagged it), else VANTAGE_NONE.
 uint spriteSlot(uint i) {
@@ -33,7 +33,7 @@ uint spriteSlot(uint i) {
 
 // The tile's covered part of slot s's sprite on screen (pixels): lo, hi corners (the map pass).
 void spritePart(uint s, out vec2 lo, out vec2 hi) {
-  const vec4 part = texelFetch(spritePartTexels, int(s));
+  const vec4 part = texelFetch(spriteTexels, int(s) * 3);
   lo = part.xy;
   hi = part.zw;
 }

@@ -229,7 +229,7 @@ CrowdRenderer::~CrowdRenderer() {
                          texels_.quadsUint, texels_.tiles, texels_.vertices, texels_.verticesUint,
                          texels_.palettes, texels_.slotsUint, texels_.skinned, texels_.statesUint,
                          texels_.visibleUint, texels_.bucketInfoUint, texels_.impostorsUint, texels_.spriteSlots,
-                         texels_.spriteParts})
+                         texels_.farSprites})
     vkDestroyBufferView(ctx_.device(), v, nullptr);
   for (VkBufferView v : naiveTexels_) vkDestroyBufferView(ctx_.device(), v, nullptr);
   if (timestamps_) vkDestroyQueryPool(ctx_.device(), timestamps_, nullptr);
@@ -340,7 +340,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
                           MemoryDomain::kDevice);
   spriteSlots_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(glm::uvec4), kStorage | kTexels,
                         MemoryDomain::kDevice);
-  spriteParts_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(glm::vec4), kStorage | kTexels,
+  farSprites_ = Buffer(ctx_, VkDeviceSize{atlas_ ? capacity : 1u} * sizeof(gpu::FarSpriteGpu), kStorage | kTexels,
                         MemoryDomain::kDevice);
   sprites_ = Buffer(ctx_, VkDeviceSize{crowd.archetypes.size() * VANTAGE_SPRITE_CLASSES} * sizeof(gpu::FarSpriteClassGpu),
                     kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryDomain::kDevice);
@@ -399,7 +399,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
   texels_.quads = gpu::createTexelView(dev, impostorQuads_, kFloats);
   texels_.quadsUint = gpu::createTexelView(dev, impostorQuads_, kUints);
   texels_.spriteSlots = gpu::createTexelView(dev, spriteSlots_, kUints);
-  texels_.spriteParts = gpu::createTexelView(dev, spriteParts_, kFloats);
+  texels_.farSprites = gpu::createTexelView(dev, farSprites_, kFloats);
 }
 
 void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
@@ -490,8 +490,8 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
   if (computeSkinning) drawSkinned_.pipeline = gpu::createGraphicsPipeline(dev, desc);
 
   impostor_.device = dev;
-  impostor_.bindings = {{0, kUbo, kVs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kSampler, kVs | kFs},
-                        {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}};
+  impostor_.bindings = {{0, kUbo, kVs}, {1, kTexelBuffer, kVs}, {2, kTexelBuffer, kVs}, {3, kSampler, kFs},
+                        {4, kTexelBuffer, kVs}, {5, kTexelBuffer, kVs}, {6, kTexelBuffer, kVs}};
   impostor_.setLayout = gpu::createSetLayout(dev, impostor_.bindings);
   impostor_.layout = gpu::createPipelineLayout(dev, impostor_.setLayout, 0, 0);
   desc.vertex = shaders::crowd_impostor_vert;
@@ -579,7 +579,7 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
     *impostor = allocate(impostor_.setLayout);
     gpu::DescriptorWriter{*impostor}.ubo(frame).texelsAt(1, texels_.drawList).texelsAt(2, texels_.quads)
         .sampled(atlasSampler_, atlas_->image.view()).texelsAt(4, texels_.tiles).texelsAt(5, texels_.quadsUint)
-        .write(dev);
+        .texelsAt(6, texels_.farSprites).write(dev);
   };
   for (std::uint32_t i = 0; i < framesInFlight; ++i) {
     frames_.emplace_back(ctx_, sizeof(gpu::CrowdFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -601,8 +601,8 @@ void CrowdRenderer::createDescriptors(std::uint32_t framesInFlight) {
         .texelsAt(24, texels_.visibleUint).texelsAt(25, texels_.bucketInfoUint).texelsAt(26, texels_.impostorsUint)
         .texelsAt(27, texels_.tiles).ssbo(sprites_).texelsAt(29, texels_.slotsUint)
         .texelsAt(30, texels_.quadsUint)
-        .ssbo(spriteSlots_).texelsAt(32, texels_.spriteSlots).ssbo(spriteParts_)
-        .texelsAt(34, texels_.spriteParts).write(dev);
+        .ssbo(spriteSlots_).texelsAt(32, texels_.spriteSlots).ssbo(farSprites_)
+        .texelsAt(34, texels_.farSprites).write(dev);
     gpu::DescriptorWriter{s.finalize}.ubo(frame).ssbo(buckets_).ssbo(draws_).ssbo(counters_).ssbo(impostorDraws_)
         .ssbo(pointDraws_).ssbo(shadowPointDraws_).ssbo(sprites_).ssbo(lineDraws_).ssbo(lineDrawCounts_).write(dev);
     gpu::DescriptorWriter{s.blend}.ubo(frame).ssbo(archetypes_).texelsAt(2, texels_.keyViews)
@@ -636,7 +636,8 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.waveCenter = glm::vec4(crowd_.waveCenter, 0.0f);
   f.viewport = glm::vec4(float(viewport.width), float(viewport.height), float(settings.viewportOffset.x),
                          float(settings.viewportOffset.y));
-  f.sprites = glm::uvec4(lineClasses_, options_.pairSprites && lineClasses_ != 0 ? 1u : 0u, 0u, 0u);
+  const VkExtent2D atlas = atlas_ ? atlas_->image.extent() : VkExtent2D{1, 1};
+  f.sprites = glm::uvec4(lineClasses_, options_.pairSprites && lineClasses_ != 0 ? 1u : 0u, atlas.width, atlas.height);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
   f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, pointSpritePixels_);
   f.counts = glm::uvec4(instanceCount_, bucketCount_, paletteStride_, settings.cull ? 1u : 0u);
@@ -884,7 +885,7 @@ std::uint64_t CrowdRenderer::memoryBytes() const {
                           &parents_, &entries_, &vertices_, &indices_, &instances_, &states_,
                           &stencils_, &palettes_, &buckets_, &draws_, &drawList_, &counters_,
                           &slots_, &blendList_, &visibleList_, &skinned_, &bucketInfo_,
-                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &spriteSlots_, &spriteParts_, &lineDraws_,
+                          &impostorDraws_, &pointDraws_, &shadowPointDraws_, &sprites_, &spriteSlots_, &farSprites_, &lineDraws_,
                           &lineDrawCounts_, &impostorInfo_,
                           &impostorRows_, &impostorTiles_, &impostorQuads_, &quadIndices_})
     total += b->size();

@@ -219,7 +219,7 @@ class CrowdRenderer {
   // Written by the GPU.
   gpu::Buffer states_, stencils_, palettes_, buckets_, draws_, drawList_, counters_, slots_,
       blendList_, visibleList_, skinned_, bucketInfo_, impostorDraws_, pointDraws_, shadowPointDraws_,
-      sprites_, spriteSlots_, spriteParts_, lineDraws_, lineDrawCounts_,
+      sprites_, spriteSlots_, farSprites_, lineDraws_, lineDrawCounts_,
       impostorInfo_, impostorRows_, impostorTiles_, impostorQuads_;
   gpu::Buffer quadIndices_;  // impostors: 4q + {0, 1, 2, 0, 2, 3} for every instance q
   std::unique_ptr<struct ImpostorAtlas> atlas_;
@@ -236,7 +236,9 @@ class CrowdRenderer {
     VkBufferView vertices, verticesUint, palettes;  // the mesh draws' (crowd.vert)
     VkBufferView slotsUint, skinned;                // after compute skinning (crowd_skinned.vert)
     VkBufferView statesUint, visibleUint, bucketInfoUint, impostorsUint;  // culling and the map pass
-    VkBufferView spriteSlots, spriteParts;  // crowd_pair.comp's for the place pass; the map pass's for it
+    // crowd_pair.comp's for the place pass; the map pass's sprites (FarSpriteGpu) for it and the
+    // line sprites
+    VkBufferView spriteSlots, farSprites;
   } texels_{};
   std::vector<gpu::Buffer> frames_;  // per frame in flight
   std::vector<gpu::Buffer> shadowFrames_;  // per frame in flight: the frame seen from the light

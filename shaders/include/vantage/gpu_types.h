@@ -260,7 +260,8 @@ struct CrowdFrameGpu {
                         // shadow (ImpostorQuadGpu.size.z; 0 in the colour pass's)
   vec4 viewport;        // x, y this pass's viewport size, z, w its offset in the framebuffer (pixels)
   uvec4 sprites;        // x the line classes in use (FarSpriteClassGpu; 0: every sprite a point),
-                        // y 1: neighbours paired (crowd_pair.comp)
+                        // y 1: neighbours paired (crowd_pair.comp), z, w the impostor atlas's size
+                        // (texels)
 };
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 
@@ -274,6 +275,15 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 // finalize sets where the class starts in the archetype's impostor draw list (from the end: the
 // classes in order); crowd_place.comp puts each member there.
 #define VANTAGE_MAX_LINE_CLASSES 48u
+
+// A sprite as this frame's camera sees it, written by the map pass at the sprite's visible slot:
+// what crowd_pair.comp pairs by and what the line sprites' vertex shader draws (the vertex stage
+// is one thread on lavapipe; the map pass runs on all). Read as texels, three per slot.
+struct FarSpriteGpu {
+  vec4 part;   // the tile's covered part on screen: lo.xy, hi.xy (pixels in the viewport, y down)
+  vec4 uv;     // that part's uv corners in the atlas: lo.xy, hi.xy (impostorTile)
+  vec4 shade;  // xyz the tint (sRGB-encoded as the atlas; impostorTint), w the depth (NDC z)
+};
 #define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
 struct FarSpriteClassGpu {
   uint count;  // entries: characters, a pair counting once (crowd_pair.comp)

@@ -1,6 +1,7 @@
 // A far character's place on this frame's screen, from its ImpostorQuadGpu: what the impostors'
-// vertex shaders draw and what crowd_pair.comp classes and pairs sprites by. Needs: tileTexels
-// (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu).
+// vertex shaders draw and what the map pass records of each sprite (FarSpriteGpu). Needs:
+// tileTexels (ImpostorTileGpu, 1 texel each), frame (CrowdFrameGpu), vantage/lod_colors.glsl,
+// vantage/srgb.glsl.
 
 // The quad's horizontal axis, facing `toCamera` (the quad turns about +Y only).
 vec3 impostorRight(vec3 toCamera) {
@@ -41,3 +42,59 @@ void impostorSprite(ImpostorQuadGpu q, vec4 rect, vec3 right, out vec4 center, o
 
 // A clip-space point's place in the viewport (pixels, y down).
 vec2 impostorViewportPixels(vec4 clip) { return (clip.xy / clip.w + 1.0) * 0.5 * frame.viewport.xy; }
+
+// The atlas's level-0 tiles' side (texels): its levels lie side by side, 2 - 2^(1 - levels)
+// level-0 widths in all (render/impostor_atlas.h).
+float impostorTileTexels() {
+  return float(frame.sprites.z) / (float(VANTAGE_IMPOSTOR_YAW_BINS) * (2.0 - exp2(1.0 - float(VANTAGE_IMPOSTOR_LEVELS))));
+}
+
+// The atlas level for a covered part `rect` (of a tile) shown `halfSize` pixels (half width, half
+// height) on screen: the smallest whose texels are still no larger than the pixels, on both axes.
+// Level 0 where the size is not finite or positive (a quad reaching behind the camera).
+uint impostorLevel(vec4 rect, vec2 halfSize, float tileTexels) {
+  const vec2 perPixel = (rect.zw - rect.xy) * tileTexels / max(2.0 * halfSize, vec2(1e-3));
+  const float p = min(perPixel.x, perPixel.y);
+  return p >= 2.0 ? uint(min(floor(log2(p)), float(VANTAGE_IMPOSTOR_LEVELS - 1u))) : 0u;
+}
+
+// What shows an impostor quad from a camera: the atlas tile of the yaw bin `bin` (impostorYawBin)
+// in the row of its key pose at the level for its size on screen (impostorLevel), cut to the
+// part `rect` the character covers (impostorCoveredRect). lo, hi: that part's uv corners, half a
+// texel inside the tile, so no sample reaches the neighbouring one.
+void impostorTile(ImpostorQuadGpu q, uint bin, vec4 rect, vec2 halfSize, out vec2 lo, out vec2 hi) {
+  const vec2 atlasSize = vec2(frame.sprites.zw);
+  const float t0 = impostorTileTexels();
+  const uint level = impostorLevel(rect, halfSize, t0);
+  const float t = t0 * exp2(-float(level));
+  const vec2 tileLo = vec2(t0 * float(VANTAGE_IMPOSTOR_YAW_BINS) * (2.0 - exp2(1.0 - float(level))) + float(bin) * t,
+                           float(q.tile.x) * t);
+  const vec2 inside = vec2(0.5), edge = vec2(t - 0.5);
+  lo = (tileLo + clamp(rect.xy * t + inside, inside, edge)) / atlasSize;
+  hi = (tileLo + clamp(rect.zw * t - inside, inside, edge)) / atlasSize;
+}
+
+// The quad's tint, sRGB-encoded as the atlas; the LOD colour while the viewer shows levels.
+vec3 impostorTint(ImpostorQuadGpu q) {
+  return mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
+}
+
+// An impostor's sprite (point or line) on this frame's screen: its tile's uv corners (lo.xy,
+// hi.xy), the covered part's centre (clip space) and half size (pixels), its tint.
+struct ImpostorOnScreen {
+  vec4 tile, clip;
+  vec2 halfSize;
+  vec3 tint;
+};
+ImpostorOnScreen impostorOnScreen(ImpostorQuadGpu q) {
+  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
+  const uint bin = impostorYawBin(q, toCamera);
+  const vec4 rect = impostorCoveredRect(q, bin);
+  ImpostorOnScreen s;
+  impostorSprite(q, rect, impostorRight(toCamera), s.clip, s.halfSize);
+  vec2 lo, hi;
+  impostorTile(q, bin, rect, s.halfSize, lo, hi);
+  s.tile = vec4(lo, hi);
+  s.tint = impostorTint(q);
+  return s;
+}
