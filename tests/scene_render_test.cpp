@@ -360,6 +360,42 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
   EXPECT_GT(double(same) / double(frames[1].size()), 0.995);
 }
 
+// The counts the map pass keeps while it lists characters: every visible character counted in its
+// bucket (frameCounts: the viewer's and the stats' LOD histogram; the sprites, which no draw
+// record counts, too), and the shadow pass's casters exactly the sprites at least shadowPixels
+// tall. Across the stadium: thousands of sprites, some casting.
+TEST_F(SceneRender, EveryDrawnCharacterIsCountedInItsBucketAndLargeSpritesCast) {
+  const StandView view(10000);
+  GlobalCamera camera = view.scene.camera(0.0f);
+  camera.position = {0.0f, 6.0f, 20.0f};
+  camera.lookAt = {0.0f, 8.0f, -30.0f};
+  render::SceneRenderOptions options = view.options;
+  options.lighting.shadowPixels = 6.0f;  // the nearer sprites cast, the farther do not
+  render::SceneRenderer renderer(*ctx_, view.scene.crowd, &view.scene.stadium, render::kOffscreenColorFormat,
+                                 render::kDepthFormat, 1, options);
+  renderScene(*ctx_, renderer, camera);
+  const auto rb = renderer.crowd().readBack();
+  const auto counts = renderer.crowd().frameCounts(0);
+  std::vector<std::uint32_t> perBucket(counts.perBucket.size(), 0);
+  std::uint32_t sprites = 0, casters = 0;
+  for (std::size_t slot = 0; slot < rb.slots.size(); ++slot) {
+    const std::uint32_t bucket = rb.slots[slot].info.y;
+    ASSERT_LT(bucket, perBucket.size());
+    ++perBucket[bucket];
+    if (bucket % VANTAGE_MAX_LODS == 2 && rb.impostorQuads[slot].tile.z != 0) {
+      ++sprites;
+      casters += rb.impostorQuads[slot].size.z >= options.lighting.shadowPixels;
+    }
+  }
+  EXPECT_EQ(counts.perBucket, perBucket);
+  std::uint32_t listed = 0;
+  for (const auto& d : rb.shadowPointDraws) listed += d.indexCount;  // one vertex a caster
+  EXPECT_EQ(listed, casters);
+  EXPECT_GT(sprites, 1000u);
+  EXPECT_GT(casters, 10u);
+  EXPECT_LT(casters, sprites / 2);
+}
+
 // A host drawing into part of its framebuffer (an editor's panel) gives the viewport's offset in
 // SceneFrameSettings: the frame there is the one drawn at the origin, the sky's bands and the far
 // characters' line sprites (placed by pixel position) included.
