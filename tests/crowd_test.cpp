@@ -380,6 +380,27 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
 
 // The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen
 // by the GPU's LOD pass; off, the characters keep their own colours.
+// Pass times come from the frames asked to be timed and only from them: an untimed frame
+// reports none, not an earlier frame's (the bench times a sample of its frames).
+TEST_F(GpuCrowd, PassTimesComeOnlyFromTimedFrames) {
+  const Crowd crowd = randomCrowd(200, 3);
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  if (!ctx_->limits().timestampComputeAndGraphics) GTEST_SKIP() << "no timestamps on this device";
+  GlobalCamera cam;
+  cam.position = {0.0f, 3.0f, 12.0f};
+  render::CrowdFrameSettings timed;
+  timed.timePasses = true;
+  render::CrowdRenderer::PassTimes t;
+  frame(renderer, cam, {});
+  EXPECT_FALSE(renderer.passTimes(0, &t));  // untimed: the default
+  frame(renderer, cam, timed);
+  ASSERT_TRUE(renderer.passTimes(0, &t));
+  EXPECT_GE(std::min({t.cull, t.finalize, t.blend, t.draw}), 0.0);
+  EXPECT_GT(t.cull + t.finalize + t.blend + t.draw, 0.0);
+  frame(renderer, cam, {});
+  EXPECT_FALSE(renderer.passTimes(0, &t));
+}
+
 TEST_F(GpuCrowd, LodColoursShowEachCharactersLevel) {
   Crowd crowd = sampleArchetypes();
   crowd.instances.resize(2);

@@ -217,6 +217,7 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
     VK_CHECK(vkCreateQueryPool(ctx.device(), &qci, nullptr, &timestamps_));
     timestampPeriodNs_ = ctx.limits().timestampPeriod;
   }
+  timePasses_.assign(framesInFlight, false);
   timestampsWritten_.assign(framesInFlight, false);
   timestampsOpen_.assign(framesInFlight, false);
 }
@@ -637,6 +638,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   f.viewport = glm::vec4(float(viewport.width), float(viewport.height), float(settings.viewportOffset.x),
                          float(settings.viewportOffset.y));
   const VkExtent2D atlas = atlas_ ? atlas_->image.extent() : VkExtent2D{1, 1};
+  timePasses_[slot] = settings.timePasses;
   f.sprites = glm::uvec4(lineClasses_, options_.pairSprites && lineClasses_ != 0 ? 1u : 0u, atlas.width, atlas.height);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
   f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, pointSpritePixels_);
@@ -677,11 +679,12 @@ void stamp(VkCommandBuffer cb, VkQueryPool pool, std::uint32_t query) {
 
 void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   const Sets& s = sets_[slot];
-  if (timestamps_) {  // this slot's previous frame has retired: its queries may be reset
-    vkCmdResetQueryPool(cb, timestamps_, 5 * slot, 5);
-    timestampsWritten_[slot] = false;
-    timestampsOpen_[slot] = true;
-  }
+  // This slot's previous frame has retired: its queries may be reset. Its times are the last
+  // frame's only.
+  timestampsWritten_[slot] = false;
+  timestampsOpen_[slot] = timestamps_ != VK_NULL_HANDLE && timePasses_[slot];
+  if (timestampsOpen_[slot]) vkCmdResetQueryPool(cb, timestamps_, 5 * slot, 5);
+  const VkQueryPool timed = timestampsOpen_[slot] ? timestamps_ : VK_NULL_HANDLE;
   // The previous frame's passes and draw are done with the records, counters, stencils and
   // palettes before this frame resets and rewrites them (WAR across submissions).
   gpu::memoryBarrier(cb,
@@ -694,7 +697,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   // After that barrier: on lavapipe it waits for the previous frame's rasterization, which is
   // not culling's time.
-  stamp(cb, timestamps_, 5 * slot + 0);
+  stamp(cb, timed, 5 * slot + 0);
   vkCmdUpdateBuffer(cb, buckets_.handle(), 0, bucketTemplate_.size() * sizeof(gpu::DrawCommandGpu),
                     bucketTemplate_.data());
   gpu::CrowdCountersGpu reset{};
@@ -721,7 +724,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, map_);
   vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchMap));
-  stamp(cb, timestamps_, 5 * slot + 1);
+  stamp(cb, timed, 5 * slot + 1);
   // The map pass's counts and records are complete before finalize compacts them, and its
   // states, slots and quads before the pair pass reads them (as texels).
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
@@ -740,7 +743,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, finalize_.layout, 0, 1, &s.finalize, 0,
                           nullptr);
   vkCmdDispatch(cb, 1, 1, 1);
-  stamp(cb, timestamps_, 5 * slot + 2);
+  stamp(cb, timed, 5 * slot + 2);
   // The blend dispatch size is read as an indirect argument; the blend list, slots and local
   // cameras by the blend shader; where each sprite class starts, and the map pass's slots and
   // quads (as texels), by the place pass.
@@ -766,7 +769,7 @@ void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.layout, 0, 1, &s.skin, 0, nullptr);
     vkCmdDispatchIndirect(cb, counters_.handle(), offsetof(gpu::CrowdCountersGpu, dispatchSkin));
   }
-  stamp(cb, timestamps_, 5 * slot + 3);
+  stamp(cb, timed, 5 * slot + 3);
   // Palettes, draw lists and the compacted records feed the draw (the impostors' vertex shaders
   // read the draw list and quads as texels); everything may be copied out.
   gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,

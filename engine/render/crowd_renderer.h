@@ -102,6 +102,10 @@ struct CrowdFrameSettings {
   // Where recordDraw's viewport starts in the framebuffer (line sprites place their texels by
   // pixel position); its size is update's `viewport`.
   VkOffset2D viewportOffset{0, 0};
+  // Write this frame's pass timestamps (passTimes). Not free on lavapipe: each timestamp flushes
+  // what was recorded before it, and the one after the draws splits the colour pass in two
+  // (about 1 ms of a 100,000-character frame; docs/PERFORMANCE.md): time a sample of frames.
+  bool timePasses = false;
 };
 
 // Which of the crowd's draws a pass records (all by default).
@@ -175,7 +179,8 @@ class CrowdRenderer {
   Readback readBack();
 
   // GPU time per pass of the frame last recorded in `slot`, from timestamp queries (ms). Valid
-  // once that frame has retired; false before the first frame or without timestamp support.
+  // once that frame has retired; false if it was not timed (CrowdFrameSettings::timePasses) or
+  // without timestamp support.
   struct PassTimes {
     double cull = 0, finalize = 0, blend = 0, draw = 0;
   };
@@ -247,6 +252,7 @@ class CrowdRenderer {
   std::vector<VkDescriptorSet> naiveSets_;
   std::vector<VkBufferView> naiveTexels_;  // the naive sets' palettes and draw lists as texels
   VkQueryPool timestamps_ = VK_NULL_HANDLE;  // 5 per frame slot
+  std::vector<bool> timePasses_;         // the slot's frame is timed (update's settings)
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;

@@ -130,6 +130,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   settings.stencil = frame.stencil;
   settings.lodColors = frame.lodColors;
   settings.viewportOffset = frame.viewportOffset;
+  settings.timePasses = frame.timePasses;
   crowd_->update(slot, camera, viewport, settings);
 
   const Lighting& l = options_.lighting;

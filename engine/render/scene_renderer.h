@@ -56,6 +56,7 @@ struct SceneFrameSettings {
   // viewport must lie inside the render area (the sky is cleared: vkCmdClearAttachments rects
   // may not leave it).
   VkOffset2D viewportOffset{0, 0};
+  bool timePasses = false;  // the crowd's pass timestamps (CrowdFrameSettings::timePasses)
 };
 
 class SceneRenderer {
