@@ -1,9 +1,13 @@
 #version 460
 // Far characters as line sprites (FarSpriteClassGpu): a wide line through the middle of the
-// tile's covered part, from half a pixel below it to half a pixel above; the draw's line width
-// (its class) is at least a pixel wider than the part (a pair's: than both parts together).
-// lavapipe rasterizes the line as one rectangle, which a point sprite's square exceeds by the
-// part's height less its width. A pair of neighbours (crowd_pair.comp) is one line around both
+// tile's covered part, from its bottom to its top; the draw's line width (its class) is at least
+// the part's width (a pair's: both parts together). lavapipe rasterizes the line as one
+// rectangle (strictLines: Vulkan's rectangular lines), which a point sprite's square exceeds by
+// the part's height less its width; it holds every pixel centre inside the part and no margin
+// (the fragment shader would cut a margin away, and one reaching into the next row or column of
+// 4x4 blocks costs their fragment shader calls: docs/PERFORMANCE.md, fourteenth session). Where
+// lines are not strict an end's last row may be left out: there the segment reaches kMargin
+// (half a pixel) past each end. A pair of neighbours (crowd_pair.comp) is one line around both
 // parts, the fragment shader choosing the member by x. Two vertices per draw-list entry (x the
 // partner's slot or VANTAGE_NONE, y the slot); each member as the map pass recorded it
 // (FarSpriteGpu: this stage is one thread on lavapipe, the map pass runs on all).
@@ -13,6 +17,7 @@
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 per entry
 layout(set = 0, binding = 6) uniform samplerBuffer spriteTexels;     // FarSpriteGpu: 3 per slot
+layout(constant_id = 0) const float kMargin = 0.0;  // pixels past each end (CrowdRenderer)
 
 // Per member, the left one (a) first: the tile's uv corners (lo.xy, hi.xy), the covered part on
 // screen (centre in pixels, 1 / size), the tint (sRGB-encoded, as the atlas); where b starts.
@@ -59,9 +64,9 @@ void main() {
   outPartB = b.part;
   outTintB = b.shade.rgb;
   outSplit = pair ? 0.5 * (a.part.x + b.part.x) : 1e30;
-  // The segment through the middle of both parts, from half a pixel below to half a pixel above.
+  // The segment through the middle of both parts, from their bottom to their top.
   const vec2 lo = min(a.lo, b.lo), hi = max(a.hi, b.hi);
-  const vec2 end = vec2(0.5 * (lo.x + hi.x), (gl_VertexIndex & 1) == 0 ? hi.y + 0.5 : lo.y - 0.5);
+  const vec2 end = vec2(0.5 * (lo.x + hi.x), (gl_VertexIndex & 1) == 0 ? hi.y + kMargin : lo.y - kMargin);
   const vec2 ndc = (end - frame.viewport.zw) / (0.5 * frame.viewport.xy) - 1.0;
   gl_Position = vec4(ndc, a.shade.w, 1.0);
 }

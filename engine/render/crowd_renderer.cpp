@@ -275,7 +275,7 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
-    // Line class c is c + 2 pixels wide (FarSpriteClassGpu); without wide lines only points.
+    // Line class c is c + 1 pixels wide (FarSpriteClassGpu); without wide lines only points.
     const float widest = ctx_.limits().lineWidthRange[1];
     if (options_.lineSprites && pointSpritePixels_ > 0.0f && widest >= 3.0f)
       lineClasses_ = std::min(VANTAGE_MAX_LINE_CLASSES, std::uint32_t(widest) - 1u);
@@ -508,7 +508,14 @@ void CrowdRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) 
     desc.dynamicLineWidth = true;  // one draw per class
     desc.vertex = shaders::crowd_impostor_line_vert;
     desc.fragment = shaders::crowd_impostor_line_frag;
+    // Rectangular lines cover what the part covers; elsewhere a segment reaches half a pixel past
+    // each end (crowd_impostor_line.vert).
+    const float margin = ctx_.limits().strictLines ? 0.0f : 0.5f;
+    const VkSpecializationMapEntry marginEntry{0, 0, sizeof margin};
+    const VkSpecializationInfo marginSpec{1, &marginEntry, sizeof margin, &margin};
+    desc.vertexSpecialization = &marginSpec;
     impostorLines_ = gpu::createGraphicsPipeline(dev, desc);
+    desc.vertexSpecialization = nullptr;
   }
 
   if (!shadows()) return;
@@ -811,7 +818,7 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
       vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorLines_);
       const std::uint32_t archetypes = bucketCount_ / VANTAGE_MAX_LODS;
       for (std::uint32_t c = 0; c < lineClasses_; ++c) {
-        vkCmdSetLineWidth(cb, float(c + 2));
+        vkCmdSetLineWidth(cb, float(c + 1));
         vkCmdDrawIndirectCount(cb, lineDraws_.handle(), VkDeviceSize{c} * archetypes * sizeof(gpu::DrawCommandGpu),
                                lineDrawCounts_.handle(), c * sizeof(std::uint32_t), archetypes,
                                sizeof(gpu::DrawCommandGpu));

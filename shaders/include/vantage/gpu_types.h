@@ -266,7 +266,7 @@ struct CrowdFrameGpu {
 VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 
 // Far characters drawn as one primitive each (sprites) come in classes by their width on
-// screen: class c < CrowdFrameGpu.sprites.x is drawn as a wide line of width c + 2 pixels
+// screen: class c < CrowdFrameGpu.sprites.x is drawn as a wide line of width c + 1 pixels
 // (crowd_impostor_line.vert: lavapipe rasterizes a line as one rectangle, the covered part's
 // width by its height rather than a point's square), one draw per class; the class after the
 // last is drawn as point sprites (wider than any line, or every sprite without lines). The map
