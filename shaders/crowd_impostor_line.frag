@@ -1,7 +1,8 @@
 #version 460
 // A far character's line sprite, or a pair's (crowd_impostor_line.vert): the member whose side
-// of the split the pixel lies on; its covered part gets its tile, as crowd_impostor_point.frag;
-// the line's spare width and the tile's empty texels are cut out.
+// of the split (halfway between their centres; a character alone is both) the pixel lies on; its
+// covered part gets its tile, as crowd_impostor_point.frag; the line's spare width and the tile's
+// empty texels are cut out.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 #include "vantage/srgb.glsl"
@@ -14,11 +15,10 @@ layout(location = 2) flat in vec3 inTintA;
 layout(location = 3) flat in vec4 inTileB;
 layout(location = 4) flat in vec4 inPartB;
 layout(location = 5) flat in vec3 inTintB;
-layout(location = 6) flat in float inSplit;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const bool b = gl_FragCoord.x >= inSplit;
+  const bool b = gl_FragCoord.x >= 0.5 * (inPartA.x + inPartB.x);
   const vec4 tile = b ? inTileB : inTileA, part = b ? inPartB : inPartA;
   const vec2 local = (gl_FragCoord.xy - part.xy) * part.zw + 0.5;  // in the part: 0..1, v down
   if (any(notEqual(local, clamp(local, 0.0, 1.0)))) discard;

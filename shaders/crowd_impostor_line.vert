@@ -20,14 +20,14 @@ layout(set = 0, binding = 6) uniform samplerBuffer spriteTexels;     // FarSprit
 layout(constant_id = 0) const float kMargin = 0.0;  // pixels past each end (CrowdRenderer)
 
 // Per member, the left one (a) first: the tile's uv corners (lo.xy, hi.xy), the covered part on
-// screen (centre in pixels, 1 / size), the tint (sRGB-encoded, as the atlas); where b starts.
+// screen (centre in pixels, 1 / size), the tint (sRGB-encoded, as the atlas). A character alone
+// is both members.
 layout(location = 0) flat out vec4 outTileA;
 layout(location = 1) flat out vec4 outPartA;
 layout(location = 2) flat out vec3 outTintA;
 layout(location = 3) flat out vec4 outTileB;
 layout(location = 4) flat out vec4 outPartB;
 layout(location = 5) flat out vec3 outTintB;
-layout(location = 6) flat out float outSplit;  // pixels (x): b from there on
 
 struct Member {
   vec4 tile, part;  // as the outputs
@@ -63,7 +63,6 @@ void main() {
   outTileB = b.tile;
   outPartB = b.part;
   outTintB = b.shade.rgb;
-  outSplit = pair ? 0.5 * (a.part.x + b.part.x) : 1e30;
   // The segment through the middle of both parts, from their bottom to their top.
   const vec2 lo = min(a.lo, b.lo), hi = max(a.hi, b.hi);
   const vec2 end = vec2(0.5 * (lo.x + hi.x), (gl_VertexIndex & 1) == 0 ? hi.y + kMargin : lo.y - kMargin);
