@@ -9,20 +9,19 @@
 
 layout(set = 0, binding = 3) uniform sampler2D atlas;
 
-layout(location = 0) flat in vec4 inTileA;
-layout(location = 1) flat in vec4 inPartA;
+layout(location = 0) flat in vec4 inPartA;  // lo.xy, hi.xy (pixels)
+layout(location = 1) flat in vec4 inUvA;    // uv = xy * scale (xy) + offset (zw)
 layout(location = 2) flat in vec3 inTintA;
-layout(location = 3) flat in vec4 inTileB;
-layout(location = 4) flat in vec4 inPartB;
+layout(location = 3) flat in vec4 inPartB;
+layout(location = 4) flat in vec4 inUvB;
 layout(location = 5) flat in vec3 inTintB;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-  const bool b = gl_FragCoord.x >= 0.5 * (inPartA.x + inPartB.x);
-  const vec4 tile = b ? inTileB : inTileA, part = b ? inPartB : inPartA;
-  const vec2 local = (gl_FragCoord.xy - part.xy) * part.zw + 0.5;  // in the part: 0..1, v down
-  if (any(notEqual(local, clamp(local, 0.0, 1.0)))) discard;
-  const vec4 texel = texture(atlas, mix(tile.xy, tile.zw, local));
+  const bool b = gl_FragCoord.x >= 0.25 * (inPartA.x + inPartA.z + inPartB.x + inPartB.z);
+  const vec4 part = b ? inPartB : inPartA, uv = b ? inUvB : inUvA;
+  if (any(lessThan(gl_FragCoord.xy, part.xy)) || any(greaterThan(gl_FragCoord.xy, part.zw))) discard;
+  const vec4 texel = texture(atlas, gl_FragCoord.xy * uv.xy + uv.zw);
   if (texel.a < 0.5) discard;
   outColor = vec4(targetColorFromSrgb(texel.rgb * (b ? inTintB : inTintA)), 1.0);
 }

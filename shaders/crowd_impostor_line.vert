@@ -19,30 +19,30 @@ layout(set = 0, binding = 1) uniform usamplerBuffer drawListTexels;  // uvec2 pe
 layout(set = 0, binding = 6) uniform samplerBuffer spriteTexels;     // FarSpriteGpu: 3 per slot
 layout(constant_id = 0) const float kMargin = 0.0;  // pixels past each end (CrowdRenderer)
 
-// Per member, the left one (a) first: the tile's uv corners (lo.xy, hi.xy), the covered part on
-// screen (centre in pixels, 1 / size), the tint (sRGB-encoded, as the atlas). A character alone
-// is both members.
-layout(location = 0) flat out vec4 outTileA;
-layout(location = 1) flat out vec4 outPartA;
+// Per member, the left one (a) first: the covered part on screen (lo.xy, hi.xy: pixels in the
+// framebuffer), the atlas uv as an affine function of the pixel (uv = xy * scale + offset:
+// scale.xy, offset.xy), the tint (sRGB-encoded, as the atlas). A character alone is both members.
+layout(location = 0) flat out vec4 outPartA;
+layout(location = 1) flat out vec4 outUvA;
 layout(location = 2) flat out vec3 outTintA;
-layout(location = 3) flat out vec4 outTileB;
-layout(location = 4) flat out vec4 outPartB;
+layout(location = 3) flat out vec4 outPartB;
+layout(location = 4) flat out vec4 outUvB;
 layout(location = 5) flat out vec3 outTintB;
 
 struct Member {
-  vec4 tile, part;  // as the outputs
-  vec4 shade;       // tint, depth (FarSpriteGpu)
-  vec2 lo, hi;      // the part's corners (pixels, in the framebuffer)
+  vec2 lo, hi;  // the part's corners (pixels, in the framebuffer)
+  vec4 uv;      // as the outputs
+  vec4 shade;   // tint, depth (FarSpriteGpu)
 };
 
 Member member(uint slot) {
   const int t = int(slot) * 3;
-  const vec4 part = texelFetch(spriteTexels, t);
+  const vec4 part = texelFetch(spriteTexels, t), tile = texelFetch(spriteTexels, t + 1);
   Member m;
   m.lo = part.xy + frame.viewport.zw;
   m.hi = part.zw + frame.viewport.zw;
-  m.tile = texelFetch(spriteTexels, t + 1);
-  m.part = vec4(0.5 * (m.lo + m.hi), vec2(1.0) / max(m.hi - m.lo, vec2(2e-3)));
+  const vec2 scale = (tile.zw - tile.xy) / max(m.hi - m.lo, vec2(2e-3));  // the part's corners to the tile's
+  m.uv = vec4(scale, tile.xy - m.lo * scale);
   m.shade = texelFetch(spriteTexels, t + 2);
   return m;
 }
@@ -52,16 +52,16 @@ void main() {
   const bool pair = entry.x != VANTAGE_NONE;
   Member a = member(entry.y);
   Member b = pair ? member(entry.x) : a;
-  if (b.part.x < a.part.x) {
+  if (b.lo.x + b.hi.x < a.lo.x + a.hi.x) {
     const Member t = a;
     a = b;
     b = t;
   }
-  outTileA = a.tile;
-  outPartA = a.part;
+  outPartA = vec4(a.lo, a.hi);
+  outUvA = a.uv;
   outTintA = a.shade.rgb;
-  outTileB = b.tile;
-  outPartB = b.part;
+  outPartB = vec4(b.lo, b.hi);
+  outUvB = b.uv;
   outTintB = b.shade.rgb;
   // The segment through the middle of both parts, from their bottom to their top.
   const vec2 lo = min(a.lo, b.lo), hi = max(a.hi, b.hi);
