@@ -6,8 +6,9 @@
 // the part's height less its width; it holds every pixel centre inside the part and no margin
 // (the fragment shader would cut a margin away, and one reaching into the next row or column of
 // 4x4 blocks costs their fragment shader calls: docs/PERFORMANCE.md, fourteenth session). Where
-// lines are not strict an end's last row may be left out: there the segment reaches kMargin
-// (half a pixel) past each end. A pair of neighbours (crowd_pair.comp) is one line around both
+// lines are not strict (parallelograms whose columns start at a pixel, whose ends may leave out
+// a row) the line is a pixel wider (CrowdRenderer) and the segment reaches kMargin (half a
+// pixel) past each end. A pair of neighbours (crowd_pair.comp) is one line around both
 // parts, the fragment shader choosing the member by x. Two vertices per draw-list entry (x the
 // partner's slot or VANTAGE_NONE, y the slot); each member as the map pass recorded it
 // (FarSpriteGpu: this stage is one thread on lavapipe, the map pass runs on all).

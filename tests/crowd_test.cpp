@@ -378,8 +378,43 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   EXPECT_LT(worstPixels, 1e-4f);
 }
 
-// The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen
-// by the GPU's LOD pass; off, the characters keep their own colours.
+// Far characters read the atlas level for their size (64, 32, 16 or 8 texels a tile), which
+// must show the same character as the full mesh drawn in its place: its silhouette on screen
+// (pixels other than the clear) overlaps the mesh's by most of their union at every size. A
+// level's tiles misplaced in the image, or read at the wrong place, would show another tile's
+// pose or side, or nothing.
+TEST_F(GpuCrowd, ImpostorsAtEverySizeShowTheMeshesSilhouette) {
+  Crowd crowd = sampleArchetypes();
+  crowd.instances.resize(1);
+  crowd.instances[0].mapping = MappingKind::kRigid;
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  render::OffscreenTarget target(*ctx_, VkExtent2D{320, 240});
+  auto silhouette = [&](const GlobalCamera& cam, bool impostor, float* framePixels) {
+    render::CrowdFrameSettings settings;
+    for (float& p : settings.lod.pixels) p = impostor ? 1e9f : 0.0f;
+    std::vector<std::uint8_t> px;
+    const auto rb = test::renderCrowdFrame(*ctx_, renderer, target, cam, settings, &px);
+    EXPECT_EQ(rb.slots.at(0).info.y % VANTAGE_MAX_LODS, impostor ? 2u : 0u);
+    if (impostor) *framePixels = rb.impostorQuads.at(0).size.z;
+    std::vector<bool> on(px.size() / 4);
+    for (std::size_t i = 0; i < on.size(); ++i)
+      on[i] = !(px[4 * i] == 0 && px[4 * i + 1] == 0 && px[4 * i + 2] == 255);
+    return on;
+  };
+  for (const float distance : {4.0f, 9.0f, 18.0f, 36.0f, 72.0f}) {
+    GlobalCamera cam;
+    cam.lookAt = {0.0f, 0.9f, 0.0f};
+    cam.position = {0.3f * distance, 1.2f, distance};
+    float framePixels = 0.0f;
+    const auto imp = silhouette(cam, true, &framePixels), mesh = silhouette(cam, false, nullptr);
+    std::size_t both = 0, either = 0;
+    for (std::size_t i = 0; i < imp.size(); ++i) both += imp[i] && mesh[i], either += imp[i] || mesh[i];
+    ASSERT_GT(either, 0u);
+    const double overlap = double(both) / double(either);
+    EXPECT_GT(overlap, 0.5) << "distance " << distance << ", frame " << framePixels << " px";
+  }
+}
+
 // Pass times come from the frames asked to be timed and only from them: an untimed frame
 // reports none, not an earlier frame's (the bench times a sample of its frames).
 TEST_F(GpuCrowd, PassTimesComeOnlyFromTimedFrames) {
@@ -401,6 +436,8 @@ TEST_F(GpuCrowd, PassTimesComeOnlyFromTimedFrames) {
   EXPECT_FALSE(renderer.passTimes(0, &t));
 }
 
+// The viewer's LOD colouring: each level in its own colour (full mesh green, impostor red), chosen
+// by the GPU's LOD pass; off, the characters keep their own colours.
 TEST_F(GpuCrowd, LodColoursShowEachCharactersLevel) {
   Crowd crowd = sampleArchetypes();
   crowd.instances.resize(2);

@@ -275,15 +275,17 @@ void CrowdRenderer::uploadStatic(const Crowd& crowd) {
     // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
     const float largest = ctx_.limits().pointSizeRange[1];
     pointSpritePixels_ = largest > 1.0f ? std::min(options_.pointSpritePixels, largest) : 0.0f;
-    // Line class c is c + 1 pixels wide (FarSpriteClassGpu); without wide lines only points.
+    // Line class c is c + 1 pixels wide (FarSpriteClassGpu), c + 2 where lines are not strict
+    // (crowd_impostor_line.vert); without wide lines only points.
+    lineWidthExtra_ = ctx_.limits().strictLines ? 1u : 2u;
     const float widest = ctx_.limits().lineWidthRange[1];
     if (options_.lineSprites && pointSpritePixels_ > 0.0f && widest >= 3.0f)
       lineClasses_ = std::min(VANTAGE_MAX_LINE_CLASSES, std::uint32_t(widest) - 1u);
     impostorInfo_ = gpu::uploadBuffer<gpu::ImpostorArchetypeGpu>(ctx_, atlas_->archetypes, kTexels);
     impostorRows_ = gpu::uploadBuffer<gpu::ImpostorRowGpu>(ctx_, atlas_->rows, kTexels);
     impostorTiles_ = gpu::uploadBuffer<gpu::ImpostorTileGpu>(ctx_, atlas_->tiles, kTexels);
-    // Nearest texels: a far character is at most lodPixels.y tall, its 64-texel tile minified;
-    // a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
+    // Nearest texels of the level for the impostor's size (ImpostorAtlas), never larger than its
+    // pixels; a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -818,7 +820,7 @@ void CrowdRenderer::recordRecords(VkCommandBuffer cb, VkPipeline mesh, VkPipelin
       vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, impostorLines_);
       const std::uint32_t archetypes = bucketCount_ / VANTAGE_MAX_LODS;
       for (std::uint32_t c = 0; c < lineClasses_; ++c) {
-        vkCmdSetLineWidth(cb, float(c + 1));
+        vkCmdSetLineWidth(cb, float(c + lineWidthExtra_));
         vkCmdDrawIndirectCount(cb, lineDraws_.handle(), VkDeviceSize{c} * archetypes * sizeof(gpu::DrawCommandGpu),
                                lineDrawCounts_.handle(), c * sizeof(std::uint32_t), archetypes,
                                sizeof(gpu::DrawCommandGpu));
@@ -863,11 +865,12 @@ bool CrowdRenderer::passTimes(std::uint32_t slot, PassTimes* out) const {
   if (vkGetQueryPoolResults(ctx_.device(), timestamps_, 5 * slot, 5, sizeof t, t, sizeof t[0],
                             VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
     return false;
-  const double ms = timestampPeriodNs_ * 1e-6;
-  out->cull = double(t[1] - t[0]) * ms;
-  out->finalize = double(t[2] - t[1]) * ms;
-  out->blend = double(t[3] - t[2]) * ms;
-  out->draw = double(t[4] - t[3]) * ms;
+  // Signed: a timestamp before the one it follows shows as a negative time, not a huge one.
+  const auto ms = [&](int i) { return double(std::int64_t(t[i + 1] - t[i])) * timestampPeriodNs_ * 1e-6; };
+  out->cull = ms(0);
+  out->finalize = ms(1);
+  out->blend = ms(2);
+  out->draw = ms(3);
   return true;
 }
 

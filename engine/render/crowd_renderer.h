@@ -258,6 +258,7 @@ class CrowdRenderer {
   double timestampPeriodNs_ = 0.0;
   float pointSpritePixels_ = 0.0f;  // options_.pointSpritePixels as the device allows
   std::uint32_t lineClasses_ = 0;   // line sprite classes (FarSpriteClassGpu) as the device allows
+  std::uint32_t lineWidthExtra_ = 1;  // class c's lines c + this wide
   gpu::PipelineSet cull_, finalize_, blend_, draw_, skin_, drawSkinned_, impostor_;
   // With cull_'s layout and sets: the map pass and the sprites' pair and place passes.
   VkPipeline map_ = VK_NULL_HANDLE, pair_ = VK_NULL_HANDLE, place_ = VK_NULL_HANDLE;

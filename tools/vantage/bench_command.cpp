@@ -235,8 +235,8 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
   const double cpuBefore = processCpuMs();
   std::uint32_t recorded = 0;  // every frame the run records, the ring's first ones included
   // Every fourth frame's passes are timed: on lavapipe the timestamps cost the frame about a
-  // millisecond at 100,000 characters (CrowdFrameSettings::timePasses), which the frame times of
-  // the others leave out, as the viewer's and a host's frames would.
+  // millisecond at 100,000 characters (CrowdFrameSettings::timePasses), which the other three
+  // quarters of the frames leave out, as the viewer's and a host's frames would.
   constexpr std::uint32_t kTimedEvery = 4;
   r.frameMs = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t i) {
     ++recorded;

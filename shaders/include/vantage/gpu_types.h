@@ -284,6 +284,7 @@ struct FarSpriteGpu {
   vec4 uv;     // that part's uv corners in the atlas: lo.xy, hi.xy (impostorTile)
   vec4 shade;  // xyz the tint (sRGB-encoded as the atlas; impostorTint), w the depth (NDC z)
 };
+VANTAGE_CHECK_LAYOUT(FarSpriteGpu, 48);
 #define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
 struct FarSpriteClassGpu {
   uint count;  // entries: characters, a pair counting once (crowd_pair.comp)
@@ -319,7 +320,8 @@ VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 // at start-up from the character itself (render/impostor_atlas.h).
 #define VANTAGE_IMPOSTOR_YAW_BINS 8u
 // The atlas holds its tiles at this many sizes side by side, each level half the one before
-// (64, 32, 16, 8 texels): an impostor reads the level nearest its size on screen.
+// (64, 32, 16, 8 texels): an impostor reads the coarsest whose texels are no larger than its
+// pixels (vantage/impostor_sprite.glsl, impostorLevel).
 #define VANTAGE_IMPOSTOR_LEVELS 4u
 
 struct ImpostorArchetypeGpu {

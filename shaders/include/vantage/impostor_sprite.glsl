@@ -50,8 +50,9 @@ float impostorTileTexels() {
 }
 
 // The atlas level for a covered part `rect` (of a tile) shown `halfSize` pixels (half width, half
-// height) on screen: the smallest whose texels are still no larger than the pixels, on both axes.
-// Level 0 where the size is not finite or positive (a quad reaching behind the camera).
+// height) on screen: the coarsest whose texels are still no larger than the pixels, on both axes
+// (level floor(log2(texels per pixel))). Level 0 where the size is not finite (a quad reaching
+// behind the camera).
 uint impostorLevel(vec4 rect, vec2 halfSize, float tileTexels) {
   const vec2 perPixel = (rect.zw - rect.xy) * tileTexels / max(2.0 * halfSize, vec2(1e-3));
   const float p = min(perPixel.x, perPixel.y);
