@@ -30,20 +30,12 @@ void main() {
     gl_Position = kLeftOut;
     return;
   }
-  const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
-
   const vec2 corners[4] = vec2[4](vec2(0.0, 1.0), vec2(1.0, 1.0), vec2(1.0, 0.0), vec2(0.0, 0.0));
   const vec2 corner = corners[uint(gl_VertexIndex) % 4u];  // x right, y down
-  const uint bin = impostorYawBin(q, toCamera);
-  const vec4 rect = impostorCoveredRect(q, bin);
-  const vec3 right = impostorRight(toCamera);
-  vec4 center;  // unused: the quad's corners are placed below
-  vec2 halfSize, lo, hi;
-  impostorSprite(q, rect, right, center, halfSize);
-  impostorTile(q, bin, rect, halfSize, lo, hi);
-  // The quad spans the part of the frame the tile covers.
-  const vec3 world = impostorPoint(q, right, mix(rect.xy, rect.zw, corner));
-  outUv = mix(lo, hi, corner);
-  outTint = impostorTint(q);
+  // The quad spans the part of the frame the tile covers, its texels at the level for its size.
+  const ImpostorOnScreen s = impostorOnScreen(q);
+  const vec3 world = impostorPoint(q, s.right, mix(s.rect.xy, s.rect.zw, corner));
+  outUv = mix(s.tile.xy, s.tile.zw, corner);
+  outTint = s.tint;
   gl_Position = frame.viewProj * vec4(world, 1.0);
 }

@@ -275,6 +275,12 @@ VANTAGE_CHECK_LAYOUT(CrowdFrameGpu, 448);
 // finalize sets where the class starts in the archetype's impostor draw list (from the end: the
 // classes in order); crowd_place.comp puts each member there.
 #define VANTAGE_MAX_LINE_CLASSES 48u
+#define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
+struct FarSpriteClassGpu {
+  uint count;  // entries: characters, a pair counting once (crowd_pair.comp)
+  uint first;  // draw-list entry of the first (finalize)
+};
+VANTAGE_CHECK_LAYOUT(FarSpriteClassGpu, 8);
 
 // A sprite as this frame's camera sees it, written by the map pass at the sprite's visible slot:
 // what crowd_pair.comp pairs by and what the line sprites' vertex shader draws (the vertex stage
@@ -285,12 +291,6 @@ struct FarSpriteGpu {
   vec4 shade;  // xyz the tint (sRGB-encoded as the atlas; impostorTint), w the depth (NDC z)
 };
 VANTAGE_CHECK_LAYOUT(FarSpriteGpu, 48);
-#define VANTAGE_SPRITE_CLASSES (VANTAGE_MAX_LINE_CLASSES + 1u)  // per archetype: the lines', the points'
-struct FarSpriteClassGpu {
-  uint count;  // entries: characters, a pair counting once (crowd_pair.comp)
-  uint first;  // draw-list entry of the first (finalize)
-};
-VANTAGE_CHECK_LAYOUT(FarSpriteClassGpu, 8);
 
 // Static scenery (the stands, the pitch): per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {

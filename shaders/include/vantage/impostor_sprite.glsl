@@ -80,19 +80,24 @@ vec3 impostorTint(ImpostorQuadGpu q) {
   return mix(unpackUnorm4x8(q.tile.y).rgb, encodeSrgb(lodColor(2u)), bvec3(frame.options.w != 0u));
 }
 
-// An impostor's sprite (point or line) on this frame's screen: its tile's uv corners (lo.xy,
-// hi.xy), the covered part's centre (clip space) and half size (pixels), its tint.
+// An impostor on this frame's screen, as a sprite (point or line) or a quad: its tile's uv corners
+// (lo.xy, hi.xy), the covered part's centre (clip space) and half size (pixels), its tint; the
+// part in the quad's frame and the quad's axis, for a quad's corners.
 struct ImpostorOnScreen {
   vec4 tile, clip;
   vec2 halfSize;
   vec3 tint;
+  vec4 rect;   // the covered part in the quad's frame (impostorCoveredRect)
+  vec3 right;  // the quad's horizontal axis (impostorRight)
 };
 ImpostorOnScreen impostorOnScreen(ImpostorQuadGpu q) {
   const vec3 toCamera = frame.cameraPosition.xyz - q.center.xyz;
   const uint bin = impostorYawBin(q, toCamera);
   const vec4 rect = impostorCoveredRect(q, bin);
   ImpostorOnScreen s;
-  impostorSprite(q, rect, impostorRight(toCamera), s.clip, s.halfSize);
+  s.rect = rect;
+  s.right = impostorRight(toCamera);
+  impostorSprite(q, rect, s.right, s.clip, s.halfSize);
   vec2 lo, hi;
   impostorTile(q, bin, rect, s.halfSize, lo, hi);
   s.tile = vec4(lo, hi);
