@@ -1,6 +1,7 @@
 # One static library per module; a module may depend only on the modules listed here
 # (docs/OVERVIEW.md explains each).
-vantage_add_library(core SOURCES core/log.cpp core/file.cpp core/camera.cpp DEPENDS glm::glm)
+vantage_add_library(core SOURCES core/log.cpp core/file.cpp core/camera.cpp core/text.cpp
+                    core/json_check.cpp DEPENDS glm::glm PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 vantage_add_library(asset SOURCES asset/character.cpp asset/gltf_import.cpp
                     DEPENDS vantage_core PRIVATE_DEPENDS vantage_tinygltf vantage_stb)
 vantage_add_library(anim SOURCES anim/pose.cpp anim/ik.cpp DEPENDS vantage_asset)

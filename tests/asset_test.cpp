@@ -567,6 +567,36 @@ TEST_F(FixtureEdit, OverflowingNumberIsRefused) {
               "edited.gltf", "number overflow");
 }
 
+TEST_F(FixtureEdit, NumberBeyondAFloatIsRefused) {
+  // 1e39 is a finite double but an infinite float: judged as the float it is stored as.
+  expectError(importEdited("\"translation\": [\n    0,\n    1,", "\"translation\": [0, 1e39,"),
+              "edited.gltf", "node 2: transform contains NaN, infinity or a number beyond a float's range");
+}
+
+TEST_F(FixtureEdit, DeepNestingIsRefusedBeforeTinygltf) {
+  // tinygltf converts extras recursively: 20,000 levels would overflow its stack.
+  const std::string deep = std::string(20000, '[') + std::string(20000, ']');
+  expectError(importEdited("\"generator\":", "\"extras\": " + deep + ", \"generator\":"), "edited.gltf",
+              "asset.extras[0][0]");
+  expectError(importEdited("\"generator\":", "\"extras\": " + deep + ", \"generator\":"), "edited.gltf",
+              "nested deeper than 64 levels");
+}
+
+TEST_F(FixtureEdit, DuplicateKeyIsRefused) {
+  expectError(importEdited("\"version\": \"2.0\",", "\"version\": \"2.0\", \"version\": \"1.0\","),
+              "edited.gltf", "asset: duplicate key 'version'");
+}
+
+TEST_F(FixtureEdit, LongBadUriMakesAShortMessage) {
+  // A data: URI that does not decode is quoted by tinygltf: the message stays one short line.
+  const std::string junk(4 << 20, '!');
+  const Result<Character> r =
+      importEdited("\"uri\": \"data:application/octet-stream;base64,", "\"uri\": \"data:application/octet-stream;base64," + junk);
+  ASSERT_FALSE(r.ok());
+  EXPECT_LT(r.error().message.size(), 1000u) << r.error().message.size();
+  EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
+}
+
 TEST_F(FixtureEdit, MalformedJson) {
   const Result<Character> r = importEdited("\"scene\": 0,", "\"scene\": 0,,,");
   ASSERT_FALSE(r.ok());

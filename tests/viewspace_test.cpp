@@ -429,6 +429,7 @@ TEST(TwoBoneIk, MiddleJointBendsTowardThePole) {
 }
 
 // Bad input through the JSON loader: each error names the JSON path and the problem.
+const std::string kDeepPose = "\"t_pose\": " + std::string(10000, '[') + std::string(10000, ']') + ",";
 struct BadCase {
   const char* name;
   const char* patch;     // python-style: replaced text -> replacement, applied to sphere_1a.json
@@ -476,7 +477,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"NoSamples", "\"samples\": [", "\"samples\": [], \"x\": [", "x: unknown key"},
         BadCase{"EmptySamples", "\"samples\": [\n    {", "\"samples\": [ {\"views\": []}, {", "samples[0].views: needs at least one key view"},
         BadCase{"TypoKey", "\"lookAt\"", "\"lookat\"", "lookat: unknown key"},
-        BadCase{"PoseCycle", "\"arms_down\": {", "\"arms_down\": { \"base\": \"wave\",", "cycle"}),
+        BadCase{"PoseCycle", "\"arms_down\": {", "\"arms_down\": { \"base\": \"wave\",", "cycle"},
+        // A pose that no station uses is checked all the same.
+        BadCase{"UnusedPoseTypo", "\"t_pose\": {},", "\"t_pose\": {}, \"spare\": {\"jionts\": {}},",
+                "poses.spare.jionts: unknown key"},
+        BadCase{"DuplicateKey", "\"t_pose\": {},", "\"t_pose\": {}, \"t_pose\": {},", "poses: duplicate key 't_pose'"},
+        BadCase{"DeepNesting", "\"t_pose\": {},", kDeepPose.c_str(), "poses.t_pose[0][0]"},
+        // A key holding a newline, an ANSI escape and a NUL is printed escaped.
+        BadCase{"ControlCharactersInAKey", "\"lookAt\"", "\"look\\u001b[2JAt\\nwrote fake.png\\u0000\"",
+                "look\\x1b[2JAt\\nwrote fake.png\\x00: unknown key"}),
     [](const auto& param) { return std::string(param.param.name); });
 
 // Programmatic view spaces get the same checks (a pose for another skeleton, zero key views).

@@ -6,6 +6,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/text.h"
+
 namespace vantage {
 namespace {
 
@@ -43,7 +45,7 @@ Status solveTwoBoneIk(const Character& c, const TwoBoneIkTarget& goal, Pose& pos
   if (goal.end >= c.nodes.size()) return Error{"ik: no such joint"};
   const std::uint32_t mid = c.nodes[goal.end].parent;
   if (mid == kNoIndex || c.nodes[mid].parent == kNoIndex)
-    return Error{"ik: joint '" + c.nodes[goal.end].name + "' needs a parent and a grandparent"};
+    return Error{"ik: joint " + quoteText(c.nodes[goal.end].name) + " needs a parent and a grandparent"};
   const Chain ch{c.nodes[mid].parent, mid, goal.end};
   std::vector<glm::mat4> model(c.nodes.size());
 
@@ -76,7 +78,7 @@ Status solveTwoBoneIk(const Character& c, const TwoBoneIkTarget& goal, Pose& pos
 
   // Step 2: analytic solve in the chain's plane (law of cosines), then swing toward the target.
   const float lab = glm::length(b - a), lbe = glm::length(e - b);
-  if (lab < 1e-6f || lbe < 1e-6f) return Error{"ik: zero-length bone above '" + c.nodes[ch.end].name + "'"};
+  if (lab < 1e-6f || lbe < 1e-6f) return Error{"ik: zero-length bone above " + quoteText(c.nodes[ch.end].name)};
   const float eps = 1e-4f * (lab + lbe);
   const float lo = std::abs(lab - lbe) + eps, hi = std::max(lo, lab + lbe - eps);
   const float lat = std::clamp(glm::length(goal.target - a), lo, hi);

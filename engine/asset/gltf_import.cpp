@@ -19,7 +19,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/file.h"
+#include "core/json_check.h"
 #include "core/log.h"
+#include "core/text.h"
 
 namespace vantage {
 namespace {
@@ -43,7 +45,8 @@ std::string str(T v) {
   return std::to_string(v);
 }
 
-// tinygltf's messages may span lines; an Error is one line.
+// tinygltf's messages may span lines; an Error is one line, of bounded length.
+constexpr std::size_t kMaxMessageBytes = 300;
 std::string oneLine(const std::string& text) {
   std::string out;
   for (char ch : text) {
@@ -54,7 +57,7 @@ std::string oneLine(const std::string& text) {
     }
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-  return out;
+  return printable(out, kMaxMessageBytes);  // they may quote a whole data: URI
 }
 
 bool endsWithNoCase(const std::string& s, const std::string& suffix) {
@@ -65,8 +68,11 @@ bool endsWithNoCase(const std::string& s, const std::string& suffix) {
   });
 }
 
+// glTF numbers arrive as doubles and are stored as floats: each must be finite as a float (1e39
+// is a finite double and an infinite float).
 bool finite(std::span<const double> values) {
-  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  return std::all_of(values.begin(), values.end(),
+                     [](double v) { return std::isfinite(static_cast<float>(v)); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -105,10 +111,12 @@ std::string confinedPath(const std::string& joined, void* user) {
   return resolved.value();
 }
 
+// Anything that exists "exists": fsReadWholeFile then says what it is (a FIFO is no "file not
+// found").
 bool fsFileExists(const std::string& path, void* user) {
   const std::string resolved = confinedPath(path, user);
   std::error_code ec;
-  return !resolved.empty() && std::filesystem::is_regular_file(resolved, ec);
+  return !resolved.empty() && std::filesystem::exists(resolved, ec);
 }
 
 // Never the default: tinygltf's ExpandFilePath runs wordexp() on asset-controlled strings.
@@ -660,7 +668,7 @@ Result<Transform> Importer::nodeTransform(int index) const {
   const std::string where = "node " + str(index);
   if (!finite(node.matrix) || !finite(node.translation) || !finite(node.rotation) ||
       !finite(node.scale) || !finite(node.weights))
-    return fail(where, "transform contains NaN or infinity");
+    return fail(where, "transform contains NaN, infinity or a number beyond a float's range");
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16) return fail(where, "matrix must have 16 numbers");
     glm::mat4 m;
@@ -912,7 +920,7 @@ Status Importer::makeMorphSlot(MeshInstance& inst) {
     return fail(
         !node.weights.empty() ? "node " + str(inst.sourceNode) : where,
         "weights has " + str(rest.size()) + " entries for " + str(targets) + " morph targets");
-  if (!finite(mesh.weights)) return fail(where, "weights contain NaN or infinity");
+  if (!finite(mesh.weights)) return fail(where, "weights contain NaN, infinity or a number beyond a float's range");
   MorphSlot slot;
   slot.node = inst.node;
   slot.targetCount = std::uint32_t(targets);
@@ -1195,7 +1203,7 @@ Status Importer::buildChannel(const tinygltf::Animation& anim, std::size_t chann
   } else if (sampler.interpolation == "CUBICSPLINE") {
     out.interpolation = Interpolation::kCubicSpline;
   } else {
-    return fail(where, "interpolation '" + sampler.interpolation + "' is not supported");
+    return fail(where, "interpolation " + quoteText(sampler.interpolation) + " is not supported");
   }
   Result<std::vector<float>> times =
       readFloats(sampler.input, where + ": input", {TINYGLTF_TYPE_SCALAR, kF32});
@@ -1269,6 +1277,13 @@ Result<Character> importGltfFromMemory(std::span<const std::uint8_t> bytes,
     length = *declared;
   }
   if (length > std::numeric_limits<unsigned int>::max()) return Error{name + ": file too large"};
+  // tinygltf converts JSON recursively: its nesting is bounded (and duplicate keys refused) first.
+  {
+    std::uint32_t jsonLength = std::uint32_t(length);
+    if (binary) std::memcpy(&jsonLength, bytes.data() + 12, 4);
+    const auto* text = reinterpret_cast<const char*>(bytes.data()) + (binary ? 20 : 0);
+    VANTAGE_RETURN_IF_ERROR(checkJsonStructure(std::string_view(text, jsonLength), name));
+  }
 
   tinygltf::TinyGLTF loader;
   FsContext fsContext{baseDir, {}};

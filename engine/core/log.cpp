@@ -3,6 +3,9 @@
 #include <cstdarg>
 #include <cstdlib>
 #include <cstring>
+#include <string>
+
+#include "core/text.h"
 
 namespace vantage {
 namespace {
@@ -26,12 +29,17 @@ LogLevel logLevel() { return g_level; }
 void log(LogLevel level, const char* format, ...) {
   if (level > g_level) return;
   static const char* const kPrefix[] = {"error: ", "warning: ", "", "debug: "};
-  std::fputs(kPrefix[static_cast<int>(level)], stderr);
-  va_list args;
+  va_list args, again;
   va_start(args, format);
-  std::vfprintf(stderr, format, args);
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, args);
   va_end(args);
-  std::fputc('\n', stderr);
+  std::string text(n > 0 ? std::size_t(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(text.data(), text.size() + 1, format, again);
+  va_end(again);
+  // Messages carry names and warnings from untrusted files: one line each, whatever they hold.
+  const std::string line = std::string(kPrefix[static_cast<int>(level)]) + printable(text, kMaxLogLineBytes) + "\n";
+  std::fputs(line.c_str(), stderr);
 }
 
 }  // namespace vantage

@@ -2,12 +2,16 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdio>
 #include <string_view>
 
 namespace vantage {
 
 enum class LogLevel { kError, kWarning, kInfo, kDebug };
+
+// A logged message longer than this is cut (its control characters are always escaped).
+inline constexpr std::size_t kMaxLogLineBytes = 4000;
 
 // Messages above this level are dropped. Default kInfo; VANTAGE_LOG=debug|info|warning|error.
 void setLogLevel(LogLevel level);

@@ -80,11 +80,13 @@ void addPitch(Character& c, float rx, float rz) {
 Status validateStadium(const StadiumOptions& o) {
   auto bad = [](const char* what, const char* range) { return Error{std::string("stadium.") + what + ": must be " + range}; };
   if (o.rows < 1 || o.rows > 2000) return bad("rows", "in [1, 2000]");
-  if (!(o.innerRadiusX > 1.0f && o.innerRadiusX < 1e4f && o.innerRadiusZ > 1.0f && o.innerRadiusZ < 1e4f))
+  const StadiumLimits& l = kStadiumLimits;
+  auto open = [](float v, float lo, float hi) { return v > lo && v < hi; };
+  if (!open(o.innerRadiusX, l.innerRadiusMin, l.innerRadiusMax) || !open(o.innerRadiusZ, l.innerRadiusMin, l.innerRadiusMax))
     return bad("innerRadius", "in (1, 10000)");
-  if (!(o.rowDepth > 0.1f && o.rowDepth < 100.0f)) return bad("rowDepth", "in (0.1, 100)");
-  if (!(o.rowRise >= 0.0f && o.rowRise < 100.0f)) return bad("rowRise", "in [0, 100)");
-  if (!(o.seatWidth > 0.1f && o.seatWidth < 100.0f)) return bad("seatWidth", "in (0.1, 100)");
+  if (!open(o.rowDepth, l.rowDepthMin, l.rowDepthMax)) return bad("rowDepth", "in (0.1, 100)");
+  if (!(o.rowRise >= l.rowRiseMin && o.rowRise < l.rowRiseMax)) return bad("rowRise", "in [0, 100)");
+  if (!open(o.seatWidth, l.seatWidthMin, l.seatWidthMax)) return bad("seatWidth", "in (0.1, 100)");
   if (o.segments < 16 || o.segments > 4096) return bad("segments", "in [16, 4096]");
   return Ok{};
 }

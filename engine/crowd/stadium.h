@@ -23,6 +23,18 @@ struct StadiumOptions {
   std::uint32_t segments = 64;
 };
 
+// The stands' geometry limits: validateStadium's, and the scene format's for the crowd.* keys
+// that shape the stands (docs/scene.schema.json states the same). Open intervals except
+// rowRise's lower end.
+struct StadiumLimits {
+  float innerRadiusMin = 1.0f, innerRadiusMax = 1e4f;
+  float rowDepthMin = 0.1f, rowDepthMax = 100.0f;
+  float rowRiseMin = 0.0f, rowRiseMax = 100.0f;  // [min, max)
+  float seatWidthMin = 0.1f, seatWidthMax = 100.0f;
+};
+inline constexpr StadiumLimits kStadiumLimits{};
+
+// Errors name the option as "stadium.NAME: must be in (MIN, MAX)".
 Status validateStadium(const StadiumOptions& options);
 
 // The stands as a Character: one node, one rigid palette entry, concrete-grey rows and a pitch

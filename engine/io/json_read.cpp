@@ -1,32 +1,33 @@
 #include "io/json_read.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/json_check.h"
+#include "core/text.h"
 
 namespace vantage::json {
 
 Result<Json> parse(const std::string& text, const std::string& name) {
+  VANTAGE_RETURN_IF_ERROR(checkJsonStructure(text, name));
   Json doc = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) {
-    // Re-parse through the exception path only to learn where it failed.
-    try {
-      const Json ignored = Json::parse(text);
-      (void)ignored;
-    } catch (const Json::parse_error& e) {
-      return Error{name + ": invalid JSON at byte " + std::to_string(e.byte)};
-    } catch (const Json::exception& e) {  // e.g. a number too large for a double
-      return Error{name + ": invalid JSON (" + std::string(e.what()) + ")"};
-    }
-    return Error{name + ": invalid JSON"};
-  }
+  if (doc.is_discarded()) return Error{name + ": invalid JSON"};  // checked above: not reached
   return doc;
 }
 
 std::string member(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  const std::string k = printable(key, kMaxQuotedBytes);  // keys come from the file
+  return path.empty() ? k : path + "." + k;
 }
 
 std::string element(const std::string& path, std::size_t index) {
   return path + "[" + std::to_string(index) + "]";
+}
+
+std::string number(float value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", double(value));
+  return text;
 }
 
 Status checkKeys(const Json& object, const std::string& path,

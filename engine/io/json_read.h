@@ -15,13 +15,16 @@ namespace vantage::json {
 
 using Json = nlohmann::json;
 
-// Parses text; errors give the byte position: "NAME: invalid JSON at byte 42: ...".
+// Parses text after checkJsonStructure (core/json_check.h): errors give the byte position
+// ("NAME: invalid JSON at byte 42"), too deep a nesting or a duplicate key with its JSON path.
 Result<Json> parse(const std::string& text, const std::string& name);
 
-// "a.b" + "c" -> "a.b.c"; "" + "c" -> "c".
+// "a.b" + "c" -> "a.b.c"; "" + "c" -> "c". The key is made printable (core/text.h).
 std::string member(const std::string& path, const std::string& key);
 // "a" + 2 -> "a[2]".
 std::string element(const std::string& path, std::size_t index);
+// A limit as a message states it: 0.1 -> "0.1", 10000 -> "10000".
+std::string number(float value);
 
 // Errors on any key of `object` that is not in `allowed` (catches typos).
 Status checkKeys(const Json& object, const std::string& path,

@@ -1,10 +1,13 @@
 #include "io/scene_json.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <map>
 
 #include "asset/gltf_import.h"
 #include "core/file.h"
+#include "core/text.h"
 #include "crowd/placement.h"
 #include "io/json_read.h"
 #include "io/viewspace_json.h"
@@ -34,7 +37,7 @@ Result<std::vector<Archetype>> parseArchetypes(const Json& doc, const std::strin
     if (!list[i].contains("name") || !list[i].contains("viewSpace"))
       return Error{p + ": needs name and viewSpace"};
     VANTAGE_TRY(name, json::toString(list[i]["name"], member(p, "name")));
-    if (names.count(*name)) return Error{member(p, "name") + ": '" + *name + "' is used twice"};
+    if (names.count(*name)) return Error{member(p, "name") + ": " + quoteText(*name) + " is used twice"};
     VANTAGE_TRY(file, json::toString(list[i]["viewSpace"], member(p, "viewSpace")));
     VANTAGE_TRY(resolved, resolveWithin(root, folder, *file));
     ViewSpaceLoadOptions vo;
@@ -115,28 +118,32 @@ Status parseCrowd(const Json& doc, const std::map<std::string, std::uint32_t>& n
     if (*n == 0) return Error{"crowd.characters: must be >= 1"};
     o.characters = *n;
   }
-  auto positive = [&](const char* key, float& out) -> Status {
-    if (!c.contains(key)) return Ok{};
-    VANTAGE_TRY(v, json::toFloat(c[key], member("crowd", key)));
-    if (*v <= 0.0f || *v > 1e4f) return Error{member("crowd", key) + ": must be in (0, 10000]"};
-    out = *v;
-    return Ok{};
+  // The keys that shape the stands take the stands' limits (kStadiumLimits), whichever layout.
+  const StadiumLimits& l = kStadiumLimits;
+  auto within = [&](const Json& value, const std::string& path, float lo, float hi, bool closedLo) -> Result<float> {
+    VANTAGE_TRY(v, json::toFloat(value, path));
+    if (!(closedLo ? *v >= lo : *v > lo) || !(*v < hi))
+      return Error{path + ": must be in " + (closedLo ? "[" : "(") + json::number(lo) + ", " + json::number(hi) + ")"};
+    return *v;
   };
   if (c.contains("innerRadius")) {
     const Json& r = c["innerRadius"];
     if (!r.is_array() || r.size() != 2) return Error{"crowd.innerRadius: expected [x, z]"};
-    VANTAGE_TRY(x, json::toFloat(r[0], "crowd.innerRadius[0]"));
-    VANTAGE_TRY(z, json::toFloat(r[1], "crowd.innerRadius[1]"));
-    if (*x <= 0.0f || *z <= 0.0f || *x > 1e4f || *z > 1e4f)
-      return Error{"crowd.innerRadius: must be in (0, 10000]"};
+    VANTAGE_TRY(x, within(r[0], "crowd.innerRadius[0]", l.innerRadiusMin, l.innerRadiusMax, false));
+    VANTAGE_TRY(z, within(r[1], "crowd.innerRadius[1]", l.innerRadiusMin, l.innerRadiusMax, false));
     o.innerRadiusX = *x;
     o.innerRadiusZ = *z;
   }
-  VANTAGE_RETURN_IF_ERROR(positive("rowDepth", o.rowDepth));
-  VANTAGE_RETURN_IF_ERROR(positive("seatWidth", o.seatWidth));
+  if (c.contains("rowDepth")) {
+    VANTAGE_TRY(v, within(c["rowDepth"], "crowd.rowDepth", l.rowDepthMin, l.rowDepthMax, false));
+    o.rowDepth = *v;
+  }
+  if (c.contains("seatWidth")) {
+    VANTAGE_TRY(v, within(c["seatWidth"], "crowd.seatWidth", l.seatWidthMin, l.seatWidthMax, false));
+    o.seatWidth = *v;
+  }
   if (c.contains("rowRise")) {
-    VANTAGE_TRY(v, json::toFloat(c["rowRise"], "crowd.rowRise"));
-    if (*v < 0.0f || *v > 100.0f) return Error{"crowd.rowRise: must be in [0, 100]"};
+    VANTAGE_TRY(v, within(c["rowRise"], "crowd.rowRise", l.rowRiseMin, l.rowRiseMax, true));
     o.rowRise = *v;
   }
   if (c.contains("seed")) {
@@ -150,7 +157,7 @@ Status parseCrowd(const Json& doc, const std::map<std::string, std::uint32_t>& n
     VANTAGE_TRY(kind, json::toString(m.value("kind", Json("wave")), "crowd.mapping.kind"));
     if (*kind == "wave") o.mapping = MappingKind::kWave;
     else if (*kind == "rigid") o.mapping = MappingKind::kRigid;
-    else return Error{"crowd.mapping.kind: '" + *kind + "': expected wave or rigid"};
+    else return Error{"crowd.mapping.kind: " + quoteText(*kind) + ": expected wave or rigid"};
     if (m.contains("width")) {
       VANTAGE_TRY(w, json::toFloat(m["width"], "crowd.mapping.width"));
       if (*w <= 0.0f || *w > 6.2832f) return Error{"crowd.mapping.width: must be in (0, 2 pi] radians"};
@@ -339,17 +346,29 @@ Status layoutCrowd(Scene& scene, std::uint32_t characters) {
   return Ok{};
 }
 
-bool looksLikeScene(const std::string& path) {
-  auto bytes = readFile(path);
-  if (!bytes || bytes->size() > (64u << 20)) return false;
-  auto doc = json::parse(std::string(bytes->begin(), bytes->end()), path);
-  return doc && doc->is_object() && doc->value("format", Json()) == "vantage-scene";
+constexpr std::size_t kMaxSceneBytes = 64u << 20;
+
+Result<DocumentKind> documentKind(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool json = ext.size() == 5 && std::equal(ext.begin(), ext.end(), ".json", [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == b;
+  });
+  if (!json) {
+    VANTAGE_RETURN_IF_ERROR(checkReadableFile(path));
+    return DocumentKind::kCharacter;
+  }
+  VANTAGE_TRY(bytes, readFile(path));
+  if (bytes->empty()) return Error{path + ": empty file"};
+  if (bytes->size() > kMaxSceneBytes) return Error{path + ": larger than 64 MiB"};
+  VANTAGE_TRY(doc, json::parse(std::string(bytes->begin(), bytes->end()), path));
+  return doc->is_object() && doc->value("format", Json()) == "vantage-scene" ? DocumentKind::kScene
+                                                                            : DocumentKind::kViewSpace;
 }
 
 Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options) {
   VANTAGE_TRY(bytes, readFile(path));
   if (bytes->empty()) return Error{path + ": empty file"};
-  if (bytes->size() > (64u << 20)) return Error{path + ": larger than 64 MiB"};
+  if (bytes->size() > kMaxSceneBytes) return Error{path + ": larger than 64 MiB"};
   VANTAGE_TRY(doc, json::parse(std::string(bytes->begin(), bytes->end()), path));
   auto fail = [&](const Error& e) { return Error{path + ": " + e.message}; };
   if (auto st = json::requireObject(*doc, ""); !st) return fail(st.error());

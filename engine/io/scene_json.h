@@ -51,7 +51,11 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
 // Errors: more characters than seats, no seat ray hits the stadium.
 Status layoutCrowd(Scene& scene, std::uint32_t characters);
 
-// True if the file is JSON whose "format" is "vantage-scene" (cheap check for CLI dispatch).
-bool looksLikeScene(const std::string& path);
+// What a file given to a command is: JSON (by its name) is a scene when its "format" is
+// "vantage-scene" and a view space otherwise (whose loader then judges it); any other file a glTF
+// character. Errors, so that a command reports them before it judges its other arguments: the
+// file cannot be read (core/file.h's messages) or its JSON is malformed.
+enum class DocumentKind { kCharacter, kViewSpace, kScene };
+Result<DocumentKind> documentKind(const std::string& path);
 
 }  // namespace vantage

@@ -8,6 +8,7 @@
 #include "anim/ik.h"
 #include "asset/gltf_import.h"
 #include "core/file.h"
+#include "core/text.h"
 #include "io/json_read.h"
 
 namespace vantage {
@@ -35,7 +36,7 @@ std::uint32_t findJoint(const Character& c, const std::string& name) {
 Result<std::uint32_t> jointByName(const Character& c, const std::string& name,
                                   const std::string& path) {
   const std::uint32_t j = findJoint(c, name);
-  if (j == kNoIndex) return Error{path + ": unknown joint '" + name + "' (not in " + c.sourcePath + ")"};
+  if (j == kNoIndex) return Error{path + ": unknown joint " + quoteText(name) + " (not in " + c.sourcePath + ")"};
   return j;
 }
 
@@ -86,7 +87,7 @@ class PoseBuilder {
 
   Result<Pose> get(const std::string& name, const std::string& path) {
     if (auto it = done_.find(name); it != done_.end()) return it->second;
-    if (!poses_.contains(name)) return Error{path + ": no pose named '" + name + "'"};
+    if (!poses_.contains(name)) return Error{path + ": no pose named " + quoteText(name)};
     if (inProgress_.count(name)) return Error{member("poses", name) + ".base: poses form a cycle"};
     // Each base link recurses once: bound the chain so a hostile file cannot exhaust the stack.
     if (inProgress_.size() >= kMaxBaseChain)
@@ -117,7 +118,7 @@ Status PoseBuilder::applyClip(const Json& spec, const std::string& path, Pose& p
   if (clip.is_string()) {
     index = c_.findClip(clip.get<std::string>());
     if (index == kNoIndex)
-      return Error{member(path, "clip") + ": no clip named '" + clip.get<std::string>() + "'"};
+      return Error{member(path, "clip") + ": no clip named " + quoteText(clip.get<std::string>())};
   } else {
     if (c_.clips.empty()) return Error{member(path, "clip") + ": the character has no clips"};
     VANTAGE_TRY(i, json::toUint(clip, member(path, "clip"),
@@ -312,6 +313,9 @@ Result<LoadedViewSpace> parseDocument(const Json& doc, std::shared_ptr<const Cha
     }
     desc.samples.push_back(std::move(sd));
   }
+  // Every pose is checked, used or not: a typo in one that no station uses is still an error.
+  for (auto it = posesJson.begin(); it != posesJson.end(); ++it)
+    VANTAGE_RETURN_IF_ERROR(poses.get(it.key(), member("poses", it.key())));
   VANTAGE_TRY(vs, buildViewSpace(std::move(desc)));
   if (auto st = checkStencilOptions(*vs, out.stencil); !st) return Error{"stencil: " + st.error().message};
   out.character = std::move(character);
@@ -325,7 +329,7 @@ Result<WeightingMode> parseWeightingMode(const std::string& text) {
   if (text == "continuous") return WeightingMode::kContinuous;
   if (text == "barycentric") return WeightingMode::kBarycentric;
   if (text == "inverse-distance") return WeightingMode::kPlainInverseDistance;
-  return Error{"'" + text + "': expected continuous, barycentric or inverse-distance"};
+  return Error{quoteText(text) + ": expected continuous, barycentric or inverse-distance"};
 }
 
 const char* weightingModeName(WeightingMode mode) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/text.h"
 #include "viewspace/hull.h"
 
 namespace vantage {
@@ -79,8 +80,8 @@ void buildHull(ViewSpace& vs, std::vector<HullTriangle>& hull, std::string& reas
   }
   for (const KeyView& k : views)
     if (glm::length(k.lookAt - views[0].lookAt) > 1e-5f) {
-      reason = "barycentric weighting needs one common look-at point (key view '" + k.id +
-               "' looks elsewhere)";
+      reason = "barycentric weighting needs one common look-at point (key view " + quoteText(k.id) +
+               " looks elsewhere)";
       return;
     }
   // Camera sides of the key views on the unit sphere around the look-at point.
@@ -136,11 +137,11 @@ Result<ViewSpace> buildViewSpace(ViewSpaceDesc desc) {
       k.firstStation = static_cast<std::uint32_t>(vs.stations_.size());
       k.stationCount = static_cast<std::uint32_t>(kd.stations.size());
       for (const KeyView& other : vs.views_) {
-        if (other.id == k.id) return Error{path + ".id: '" + k.id + "' is used twice"};
+        if (other.id == k.id) return Error{path + ".id: " + quoteText(k.id) + " is used twice"};
         if (other.time == k.time && glm::length(other.lookAt - k.lookAt) < 1e-6f &&
             glm::length(other.direction - k.direction) < 1e-6f)
-          return Error{path + ": duplicate key view (same look-at, direction and time as '" +
-                       other.id + "')"};
+          return Error{path + ": duplicate key view (same look-at, direction and time as " +
+                       quoteText(other.id) + ")"};
       }
       for (const StationDesc& st : kd.stations)
         vs.stations_.push_back({st.distance, st.pose, st.focalLength});

@@ -1,0 +1,37 @@
+#include "core/text.h"
+
+#include <cstdio>
+
+namespace vantage {
+
+std::string printable(std::string_view text, std::size_t maxBytes) {
+  const bool cut = text.size() > maxBytes;
+  const std::string_view kept = cut ? text.substr(0, maxBytes) : text;
+  std::string out;
+  out.reserve(kept.size() + 16);
+  for (const char ch : kept) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+      continue;
+    }
+    switch (c) {
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default: {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "\\x%02x", c);
+        out += hex;
+      }
+    }
+  }
+  if (cut) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
+std::string quoteText(std::string_view text, std::size_t maxBytes) {
+  return "'" + printable(text, maxBytes) + "'";
+}
+
+}  // namespace vantage
