@@ -12,6 +12,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include "core/file.h"
 #include "core/log.h"
 #include "gpu/check.h"
 
@@ -124,8 +125,10 @@ Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, std::string s
     if (describe(d).apiVersion >= VK_API_VERSION_1_3) usable.push_back(d);
   if (usable.empty()) return Error{"no Vulkan 1.3 device found"};
 
+  std::string source = "--device " + selector;  // where the selector came from, for messages
   if (selector.empty()) {
     if (const char* env = std::getenv("VANTAGE_DEVICE")) selector = env;
+    source = "VANTAGE_DEVICE=" + selector;
   }
   if (selector.empty()) {
     return *std::min_element(usable.begin(), usable.end(), [](auto a, auto b) {
@@ -136,16 +139,16 @@ Result<VkPhysicalDevice> choosePhysicalDevice(VkInstance instance, std::string s
   if (numeric) {  // an index as `vantage devices` lists them (all devices)
     const unsigned long index = std::strtoul(selector.c_str(), nullptr, 10);
     if (index >= devices.size())
-      return Error{"--device " + selector + ": only " + std::to_string(devices.size()) +
+      return Error{source + ": only " + std::to_string(devices.size()) +
                    " Vulkan device(s) present (see vantage devices)"};
     if (describe(devices[index]).apiVersion < VK_API_VERSION_1_3)
-      return Error{"--device " + selector + ": " + describe(devices[index]).name +
+      return Error{source + ": " + describe(devices[index]).name +
                    " does not support Vulkan 1.3"};
     return devices[index];
   }
   for (VkPhysicalDevice d : usable)
     if (lower(describe(d).name).find(lower(selector)) != std::string::npos) return d;
-  return Error{"--device " + selector + ": no Vulkan 1.3 device name contains it"};
+  return Error{source + ": no Vulkan 1.3 device name contains it"};
 }
 
 // A device-local, host-visible, coherent memory type on the largest device-local heap (the host
@@ -483,17 +486,10 @@ void Context::savePipelineCache() const {
   if (vkGetPipelineCacheData(device_, pipelineCache_, &size, nullptr) != VK_SUCCESS) return;
   std::vector<std::uint8_t> data(size);
   if (vkGetPipelineCacheData(device_, pipelineCache_, &size, data.data()) != VK_SUCCESS) return;
-  // Written beside the target and renamed: a crash never leaves half a cache behind.
-  std::error_code ec;
-  const std::filesystem::path target(pipelineCachePath_);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
-  const std::string tmp = pipelineCachePath_ + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return;  // an unwritable cache folder only costs startup time
-    out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(size));
-  }
-  std::filesystem::rename(tmp, target, ec);
+  // Written beside the target and renamed: a crash or a full disk never leaves half a cache.
+  if (makeParentFolder(pipelineCachePath_) && !writeFileAtomically(pipelineCachePath_, data))
+    VANTAGE_WARN("%s: pipeline cache not saved (start-up will compile the shaders again)",
+                 pipelineCachePath_.c_str());
 }
 
 Context::~Context() {

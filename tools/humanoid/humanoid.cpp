@@ -96,11 +96,7 @@ Status write(const tinygltf::Model& model, const std::string& path) {
   auto bytes = encode(model, container);
   if (!bytes) return Error{path + ": " + bytes.error().message};
   VANTAGE_RETURN_IF_ERROR(makeParentFolder(path));  // as every output of the tools
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (f) f.write(reinterpret_cast<const char*>(bytes->data()), std::streamsize(bytes->size()));
-  if (f) f.close();
-  if (!f) return Error{path + ": cannot write: " + std::strerror(errno)};
-  return Ok{};
+  return writeFileAtomically(path, *bytes);
 }
 
 }  // namespace vantage::humanoid
