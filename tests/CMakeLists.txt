@@ -22,6 +22,8 @@ endfunction()
 
 vantage_add_test(vantage_asset_tests SOURCES asset_test.cpp DEPENDS vantage_asset vantage_stb LABELS cpu)
 vantage_add_test(vantage_anim_tests SOURCES anim_test.cpp DEPENDS vantage_anim LABELS cpu)
+vantage_add_test(vantage_hostile_input_tests SOURCES hostile_input_test.cpp DEPENDS vantage_cli vantage_core
+                 LABELS cpu)
 add_subdirectory(benchmarks)
 
 # The shipped view spaces follow the documented JSON Schema; a violating file is rejected.
@@ -63,7 +65,11 @@ foreach(case version render_png validate_ok missing_file empty_file truncated_gl
              unknown_clip pose_json pose_camera_at_lookat pose_barycentric_needs_sphere
              pose_bad_weights pose_bad_viewspace pose_asset_escape render_viewspace bench_smoke bench_layers
              bench_bad_count bench_bad_seconds bench_more_than_seats outputs_in_new_folders output_unwritable
-             scene_frames scene_one_png scene_mp4 scene_mp4_ffmpeg_fails scene_bad scene_rigid)
+             scene_frames scene_one_png scene_mp4 scene_mp4_ffmpeg_fails scene_bad scene_rigid
+             out_pattern_refused out_pattern_numbers deep_json write_fails scene_interrupt_mp4
+             scene_interrupt_frames scene_missing_or_malformed gltf_float_overflow viewspace_unused_pose
+             flags_not_applying scene_time command_help output_extensions control_chars duplicate_keys
+             usage_before_startup wording)
   add_test(NAME cli.${case}
            COMMAND bash ${cli_script} ${case} $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

@@ -7,7 +7,47 @@ rm -rf "$work" && mkdir -p "$work"
 out=$work/stdout err=$work/stderr
 fig=$assets/RiggedFigure/RiggedFigure.glb
 
+demos=$(dirname "$assets")
+scene=$demos/mexican_wave/scene.json
+edit=$(dirname "$0")/edit_json.py
+tri=$data/bad/valid_triangle.gltf
+
 fail() { echo "FAIL [$case_name]: $*"; echo "--- stdout"; cat "$out"; echo "--- stderr"; cat "$err"; exit 1; }
+
+# nothing_written: the work folder holds only the captured stdout and stderr.
+nothing_written() {
+  local left; left=$(ls -A "$work" | grep -vxE 'stdout|stderr|input.*' || true)
+  [ -z "$left" ] || fail "files written for a refused command: $left"
+}
+
+# with_file_limit KB -- ARGS...: vantage under a file-size limit (ulimit -f), as on a full disk.
+# Its output goes through a pipe, which the limit does not touch.
+with_file_limit() {
+  local kb=$1; shift 2
+  ( ulimit -f "$kb"; exec "$vantage" "$@" ) </dev/null 2>&1 >"$out" | cat >"$err"
+  return "${PIPESTATUS[0]}"
+}
+
+# interrupt SIGNAL FRAMES -- ARGS...: starts vantage, sends SIGNAL once FRAMES frames are done,
+# and leaves its exit code in $got.
+interrupt() {
+  local sig=$1 after=$2; shift 3
+  # Job control on: a background job of a script otherwise starts with SIGINT ignored.
+  set -m
+  "$vantage" "$@" >"$out" 2>"$err" </dev/null &
+  set +m
+  local pid=$! i
+  for i in $(seq 600); do
+    tr '\r' '\n' <"$err" | grep -qE "^\[.*\] ($after|[0-9]{3,})/[0-9]+ frames" && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  kill -s "$sig" "$pid"
+  for i in $(seq 300); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$pid" 2>/dev/null && { kill -9 "$pid"; fail "still running 30 s after SIG$sig"; }
+  wait "$pid"
+  got=$?
+}
 
 # expect CODE PATTERN FILE -- ARGS...: exit code CODE; for code 1 stderr holds exactly one
 # "error:" line (progress lines may precede it) that matches PATTERN (extended regex) and names
@@ -23,7 +63,7 @@ expect() {
     [[ $line =~ $pattern ]] || fail "error line does not match /$pattern/"
     [ -z "$file" ] || [[ $line == *"$(basename "$file")"* ]] || fail "error line does not name $file"
   elif [ -n "$pattern" ]; then
-    grep -qE "$pattern" "$out" "$err" || fail "output does not match /$pattern/"
+    grep -qE -e "$pattern" "$out" "$err" || fail "output does not match /$pattern/"
   fi
 }
 
@@ -166,11 +206,16 @@ PY
     # A folder that cannot be made (under a file) fails before any work, naming the output.
     expect 1 'cannot create its folder' "$work/x.json" -- bench x.json --json "$fig/x.json" ;;
   scene_mp4_ffmpeg_fails)
-    # ffmpeg cannot write the output (a folder by that name): an error, not SIGPIPE or a crash.
-    scene=$(dirname "$assets")/mexican_wave/scene.json
+    # A folder by the output's name is refused before the work.
     mkdir -p "$work/dir.mp4"
-    expect 1 'ffmpeg (stopped accepting frames|failed)' "$work/dir.mp4" -- \
-      render "$scene" --frames 12 --size 96x64 --out "$work/dir.mp4" ;;
+    expect 1 'dir\.mp4: is a folder' "$work/dir.mp4" -- render "$scene" --frames 12 --size 96x64 --out "$work/dir.mp4"
+    # ffmpeg dies part-way (a file-size limit): an error naming the output, not SIGPIPE or a
+    # crash, and no MP4 or partial file left.
+    with_file_limit 2 -- render "$scene" --frames 60 --size 96x64 --out "$work/wave.mp4" && fail "exit code 0"
+    [ "$(grep -c '^error: ' "$err")" -eq 1 ] && grep -qE "^error: $work/wave.mp4: ffmpeg (stopped accepting frames|failed)" "$err" ||
+      fail "no error line naming wave.mp4"
+    left=$(ls -A "$work" | grep -vxE 'stdout|stderr|dir.mp4' || true)
+    [ -z "$left" ] || fail "files left: $left" ;;
   bench_more_than_seats)
     scene=$(dirname "$assets")/mexican_wave/scene.json
     expect 1 'crowd\.characters: 100000 characters but the stadium has [0-9]+ seats' "$scene" -- \
@@ -204,6 +249,156 @@ PY
     grep -qE 'presented 24 frames' "$err" || fail "frames not presented"
     head -c 8 "$work/viewspace.png" | od -An -tx1 | grep -q '89 50 4e 47' || fail "screenshot is not a PNG"
     [ "$(stat -c %s "$work/viewspace.png")" -gt 20000 ] || fail "the window screenshot looks empty" ;;
+  out_pattern_refused)
+    # --out is data, not a printf format: any conversion but one %d is a usage error, before
+    # anything is rendered or written.
+    for o in 'f_%s.png' 'f_%n.png' 'f_%d_%p.png' '100%.png'; do
+      expect 2 '' "" -- render "$scene" --frames 2 --size 32x32 --out "$work/$o"
+      grep -q 'the frame number is %d or %0Nd' "$err" || fail "no message for --out $o"
+      nothing_written
+    done ;;
+  out_pattern_numbers)
+    expect 0 'wrote' "" -- render "$scene" --frames 2 --size 32x32 --out "$work/f_%03d.png"
+    [ -f "$work/f_000.png" ] && [ -f "$work/f_001.png" ] || fail "f_000.png, f_001.png missing"
+    expect 0 'wrote' "" -- render "$scene" --frames 1 --size 32x32 --out "$work/100%%_%d.png"
+    [ -f "$work/100%_0.png" ] || fail "100%_0.png missing" ;;
+  deep_json)
+    # Deep nesting is refused before any recursive parser sees it, in every loader.
+    deep=$(python3 -c 'print("[" * 20000 + "]" * 20000)')
+    python3 "$edit" "$tri" "$work/deep.gltf" --replace '"generator"' "\"extras\": $deep, \"generator\""
+    expect 1 'asset\.extras\[0\].*nested deeper than 64 levels' "$work/deep.gltf" -- validate "$work/deep.gltf"
+    expect 1 'nested deeper than 64 levels' "$work/deep.gltf" -- render "$work/deep.gltf" --out "$work/x.png"
+    python3 "$edit" "$demos/viewspaces/sphere_1a.json" "$work/deep_vs.json" --replace '"t_pose": {}' "\"t_pose\": $deep"
+    expect 1 'poses\.t_pose\[0\].*nested deeper than 64 levels' "$work/deep_vs.json" -- \
+      pose "$work/deep_vs.json" --camera 0,1,3 --asset-root /
+    python3 "$edit" "$scene" "$work/deep_scene.json" --replace '"rows": 40' "\"rows\": $deep"
+    expect 1 'stadium\.rows\[0\].*nested deeper than 64 levels' "$work/deep_scene.json" -- \
+      render "$work/deep_scene.json" --out "$work/x.mp4" --asset-root /
+    python3 "$edit" "$scene" "$work/deep_file.json" --exec "d['stadium'] = {'file': 'deep.gltf'}"
+    expect 1 'stadium\.file: .*deep\.gltf: .*nested deeper than 64 levels' "$work/deep_file.json" -- \
+      render "$work/deep_file.json" --out "$work/x.mp4" --asset-root / ;;
+  write_fails)
+    # A write that fails part-way (a file-size limit, as a full disk) is exit 1 naming the file,
+    # and leaves neither a truncated file nor a partial one; an older file keeps its content.
+    echo old >"$work/fig.png"
+    with_file_limit 4 -- render "$fig" --out "$work/fig.png" --size 512x512 && fail "exit code 0"
+    [ "$(grep -c '^error: ' "$err")" -eq 1 ] && grep -q "^error: $work/fig.png: cannot write (File too large)" "$err" ||
+      fail "no error line naming fig.png"
+    [ "$(cat "$work/fig.png")" = old ] || fail "fig.png was changed"
+    with_file_limit 4 -- render "$scene" --frames 2 --size 256x256 --out "$work/frames/" && fail "exit code 0"
+    grep -q "^error: $work/frames/frame_0000.png: cannot write" "$err" || fail "no error line naming the frame"
+    with_file_limit 1 -- bench "$demos/viewspaces/sphere_1a.json" --characters 10 --frames 2 -bw 0 --size 64x64 \
+      --no-naive --json "$work/bench.json" && fail "exit code 0"
+    grep -q "$work/bench.json: cannot write" "$err" || fail "no error naming bench.json"
+    left=$(ls -A "$work" "$work/frames" | grep -E 'partial|frame_|bench' || true)
+    [ -z "$left" ] || fail "partial or truncated files left: $left" ;;
+  scene_interrupt_mp4)
+    # Ctrl-C: the frame loop stops, ffmpeg finishes the file, the stats cover the frames done.
+    interrupt INT 8 -- render "$scene" --frames 100000 --size 96x64 --out "$work/wave.mp4"
+    [ "$got" -eq 130 ] || fail "exit code $got, expected 130"
+    line=$(grep -E '^interrupted after [0-9]+ frames: ' "$err") || fail "no interrupted line"
+    n=$(echo "$line" | sed -E 's/^interrupted after ([0-9]+) frames.*/\1/')
+    [[ $line == "interrupted after $n frames: $work/wave.mp4 is complete up to frame $n" ]] || fail "wrong line: $line"
+    [ "$n" -ge 8 ] || fail "only $n frames"
+    [ "$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/wave.mp4")" = "$n" ] ||
+      fail "the MP4 does not hold $n frames"
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["frames"]==int(sys.argv[2])==len(d["frame_ms"]) and d["interrupted_by"]=="SIGINT", d' \
+      "$work/wave.mp4.stats.json" "$n" || fail "stats.json does not cover the $n frames"
+    ! pgrep -f "$work/" >/dev/null || fail "a process is still writing into $work" ;;
+  scene_interrupt_frames)
+    interrupt TERM 5 -- render "$scene" --frames 100000 --size 96x64 --out "$work/frames/"
+    [ "$got" -eq 143 ] || fail "exit code $got, expected 143"
+    n=$(grep -E '^interrupted after [0-9]+ frames' "$err" | sed -E 's/^interrupted after ([0-9]+) frames.*/\1/')
+    [ -n "$n" ] && [ "$(ls "$work/frames" | grep -c '^frame_[0-9]*\.png$')" -eq "$n" ] || fail "not $n frames written"
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["frames"]==int(sys.argv[2]) and d["interrupted_by"]=="SIGTERM", d' \
+      "$work/frames/stats.json" "$n" || fail "stats.json does not cover the $n frames" ;;
+  scene_missing_or_malformed)
+    # The real error (exit 1), not a usage error about the output's kind.
+    expect 1 'no such file' "$work/nope.json" -- render "$work/nope.json" --out "$work/x.mp4"
+    printf '{"format": "vantage-scene",' >"$work/bad.json"
+    expect 1 'invalid JSON at byte' "$work/bad.json" -- render "$work/bad.json" --out "$work/x.mp4"
+    expect 1 'no such file' "$work/nope.glb" -- render "$work/nope.glb" --out "$work/x.mp4" ;;
+  gltf_float_overflow)
+    python3 "$edit" "$tri" "$work/big.gltf" --exec "d['nodes'][2]['translation'] = [0, 1e39, 0]"
+    expect 1 "node 2: transform contains NaN, infinity or a number beyond a float's range" "$work/big.gltf" -- \
+      validate "$work/big.gltf" ;;
+  viewspace_unused_pose)
+    python3 "$edit" "$demos/viewspaces/sphere_1a.json" "$work/vs.json" --exec "d['poses']['spare'] = {'jionts': {}}"
+    expect 1 'poses\.spare\.jionts: unknown key' "$work/vs.json" -- pose "$work/vs.json" --camera 0,1,3 --asset-root / ;;
+  flags_not_applying)
+    expect 2 '--time 600: the camera path runs from 0 to' "" -- render "$scene" --time 600 --out "$work/x.png" --size 32x32
+    expect 2 '--camera does not apply to a scene' "" -- render "$scene" --camera 1,1,1 --out "$work/x.png"
+    expect 2 '--clip does not apply to a scene' "" -- render "$scene" --clip 0 --out "$work/x.png"
+    expect 2 "--frames 'abc'" "" -- render "$fig" --frames abc --out "$work/x.png"
+    expect 2 '--frames does not apply to a glTF character' "" -- render "$fig" --frames 3 --out "$work/x.png"
+    expect 2 '--camera does not apply to a glTF character' "" -- render "$fig" --camera 1,1,1 --out "$work/x.png"
+    expect 2 '--clip does not apply to a view space' "" -- render "$demos/viewspaces/sphere_1a.json" --clip 0 --out "$work/x.png"
+    expect 2 '--asset-root does not apply to a glTF character' "" -- view "$fig" --asset-root /
+    nothing_written ;;
+  scene_time)
+    # --time renders the scene at that time on its camera path.
+    expect 0 'wrote' "" -- render "$scene" --size 96x64 --out "$work/t0.png"
+    expect 0 'wrote' "" -- render "$scene" --size 96x64 --time 6 --out "$work/t6.png"
+    expect 0 'wrote' "" -- render "$scene" --size 96x64 --time 6 --out "$work/t6_again.png"
+    ! cmp -s "$work/t0.png" "$work/t6.png" || fail "--time 6 rendered the frame at t = 0"
+    cmp -s "$work/t6.png" "$work/t6_again.png" || fail "the frame at t = 6 is not reproducible"
+    python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["start_time"] == 6' "$work/t6.png.stats.json" ||
+      fail "stats do not record the start time" ;;
+  command_help)
+    for c in render validate view pose bench stadium devices; do
+      expect 0 "^usage: vantage $c" "" -- "$c" --help
+      [ -s "$out" ] && [ ! -s "$err" ] || fail "$c --help: help belongs on stdout"
+    done
+    expect 0 'render SCENE.json' "" -- render -h ;;
+  output_extensions)
+    expect 0 'wrote' "" -- render "$fig" --out "$work/FIG.PNG" --size 64x64
+    head -c 8 "$work/FIG.PNG" | od -An -tx1 | grep -q '89 50 4e 47' || fail "FIG.PNG is not a PNG"
+    expect 0 'wrote' "" -- render "$scene" --frames 2 --size 64x64 --out "$work/wave.MP4"
+    [ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/wave.MP4")" = 2 ] ||
+      fail "wave.MP4 is not a 2-frame video"
+    rm -f "$work"/*.PNG "$work"/*.MP4 "$work"/*.json
+    for o in x.gif x.webm x.jpg . /; do
+      expect 2 '' "" -- render "$scene" --frames 2 --size 64x64 --out "$( [ "$o" = / ] || [ "$o" = . ] && echo "$o" || echo "$work/$o")"
+      grep -q 'expected NAME.png (one frame), NAME_%04d.png (numbered frames), NAME.mp4, or a folder (DIR/)' "$err" ||
+        fail "--out $o: no list of the accepted forms"
+    done
+    nothing_written
+    expect 0 'wrote' "" -- render "$scene" --frames 1 --size 64x64 --out "$work/dir/"
+    [ -f "$work/dir/frame_0000.png" ] || fail "--out DIR/ wrote no frame" ;;
+  control_chars)
+    # A key holding a newline, an ANSI escape and a NUL: one error line, escaped.
+    python3 "$edit" "$scene" "$work/evil.json" --replace '"rows": 40' '"rows": 40, "x\u001b[2J\nwrote fake.png\u0000y": 1'
+    expect 1 'stadium\.x\\x1b\[2J\\nwrote fake\.png\\x00y: unknown key' "$work/evil.json" -- \
+      render "$work/evil.json" --out "$work/x.mp4" --asset-root /
+    ! grep -q $'\x1b' "$err" || fail "a raw escape reached stderr"
+    ! grep -q '^wrote fake' "$err" || fail "a forged line reached stderr"
+    # A 4 MB data: URI that does not decode: a short message.
+    python3 "$edit" "$tri" "$work/uri.gltf" --exec "d['buffers'][0]['uri'] = 'data:application/octet-stream;base64,' + '!' * (4 << 20)"
+    expect 1 '' "$work/uri.gltf" -- validate "$work/uri.gltf"
+    [ "$(wc -c <"$err")" -lt 1000 ] || fail "a $(wc -c <"$err")-byte message" ;;
+  duplicate_keys)
+    python3 "$edit" "$scene" "$work/dup.json" --replace '"rows": 40' '"rows": 40, "rows": 12'
+    expect 1 "stadium: duplicate key 'rows'" "$work/dup.json" -- render "$work/dup.json" --out "$work/x.mp4" --asset-root /
+    python3 "$edit" "$tri" "$work/dup.gltf" --replace '"version": "2.0"' '"version": "2.0", "version": "1.0"'
+    expect 1 "asset: duplicate key 'version'" "$work/dup.gltf" -- validate "$work/dup.gltf" ;;
+  usage_before_startup)
+    # Flag errors come before the device starts and the assets load: an unusable device and a
+    # missing scene do not hide them.
+    VANTAGE_DEVICE=999 expect 2 "--size '0'" "" -- render "$scene" --size 0x0 --out "$work/x.mp4"
+    VANTAGE_DEVICE=999 expect 2 "--frames '0'" "" -- render "$scene" --frames 0 --out "$work/x.mp4"
+    expect 2 "--frames '0'" "" -- render "$work/nope.json" --frames 0 --out "$work/x.mp4"
+    ! grep -qiE 'device|loaded' "$err" || fail "the device started or assets loaded first" ;;
+  wording)
+    mkfifo "$work/pipe.glb"
+    expect 1 'pipe\.glb: not a regular file' "$work/pipe.glb" -- validate "$work/pipe.glb"
+    python3 "$edit" "$tri" "$work/fifo_buffer.gltf" --exec "d['buffers'][0]['uri'] = 'pipe.glb'"
+    expect 1 'not a regular file' "$work/fifo_buffer.gltf" -- validate "$work/fifo_buffer.gltf"
+    expect 1 "asset root '/nonexistent': no such folder" "$scene" -- render "$scene" --out "$work/x.mp4" --asset-root /nonexistent
+    VANTAGE_DEVICE=nothing-like-it expect 1 '^error: VANTAGE_DEVICE=nothing-like-it: no Vulkan 1\.3 device' "" -- \
+      render "$fig" --out "$work/x.png" --size 32x32
+    expect 1 "^error: --device nothing-like-it: " "" -- render "$fig" --out "$work/x.png" --size 32x32 --device nothing-like-it
+    python3 "$edit" "$scene" "$work/seat.json" --exec "d['crowd']['seatWidth'] = 0.05"
+    expect 1 'crowd\.seatWidth: must be in \(0\.1, 100\)' "$work/seat.json" -- render "$work/seat.json" --out "$work/x.mp4" --asset-root / ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

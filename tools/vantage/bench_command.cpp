@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app.h"
 #include "cli.h"
 #include "commands.h"
 #include "core/file.h"
@@ -374,7 +375,11 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   // A scene file, or a list of view spaces placed on the synthetic stadium grid.
   BenchScene scene;
   std::optional<Scene> loadedScene;
-  if (looksLikeScene(args->positional[0])) {
+  // One file (a scene or a view space), or a comma-separated list of view spaces.
+  const std::string& input = args->positional[0];
+  auto kind = documentKind(input);
+  if (!kind && input.find(',') == std::string::npos) return inputError(kind.error());
+  if (kind && *kind == DocumentKind::kScene) {
     auto s = loadScene(args->positional[0]);
     if (!s) return std::fprintf(stderr, "error: %s\n", s.error().message.c_str()), kExitBadInput;
     loadedScene = std::move(s).value();

@@ -3,10 +3,12 @@
 #include "app.h"
 #include "viewer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 
@@ -158,13 +160,29 @@ Result<Shot> viewSpaceShot(const LoadedViewSpace& loaded, const Args& args) {
   return shot;
 }
 
-bool isJson(const std::string& path) {
-  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+const char* kindName(DocumentKind kind) {
+  switch (kind) {
+    case DocumentKind::kCharacter: return "a glTF character";
+    case DocumentKind::kViewSpace: return "a view space";
+    case DocumentKind::kScene: return "a scene";
+  }
+  return "?";
+}
+
+// Flags that only some inputs take: any other input given one is a usage error (a flag that
+// silently does nothing misleads).
+struct FlagScope {
+  const char* flag;
+  std::initializer_list<DocumentKind> kinds;
+};
+Status checkFlagsApply(const Args& args, DocumentKind kind, std::initializer_list<FlagScope> scopes) {
+  for (const FlagScope& s : scopes)
+    if (args.has(s.flag) && std::find(s.kinds.begin(), s.kinds.end(), kind) == s.kinds.end())
+      return Error{std::string(s.flag) + " does not apply to " + kindName(kind)};
+  return Ok{};
 }
 
 }  // namespace
-
-int renderScene(const Args& args, const std::string& input, gpu::Context& gpu, const std::string& out);
 
 int runRender(int argc, char** argv) {
   auto args = parse(argc, argv, 2,
@@ -173,40 +191,58 @@ int runRender(int argc, char** argv) {
                     {"--validation"});
   if (!args) return usageError("render", args.error().message);
   if (args->positional.size() != 1) return usageError("render", "expected one INPUT file");
-  auto out = args->get("--out");
-  if (!out) return usageError("render", "--out OUT.png is required");
-  const bool scene = looksLikeScene(args->positional[0]);
-  if (!scene && (out->size() < 5 || out->compare(out->size() - 4, 4, ".png") != 0))
-    return usageError("render", "--out " + *out + ": a character or view space renders one PNG (NAME.png)");
-  if (scene) {  // a crowd scene: frames along its camera path
-    auto ctx = makeContext(*args, false);
-    if (!ctx) return inputError(ctx.error());
-    return renderScene(*args, args->positional[0], **ctx, *out);
-  }
-  Size size{1024, 1024};
-  if (auto s = args->get("--size")) {
-    auto v = parseSize("--size", *s);
+  auto outFlag = args->get("--out");
+  if (!outFlag) return usageError("render", "--out OUT.png is required");
+  // Usage errors in flags are reported before any file is read or any device started.
+  auto out = OutputName::parse(*outFlag);
+  if (!out) return usageError("render", out.error().message);
+  SceneFlags flags;
+  if (auto f = args->get("--frames")) {
+    auto v = parseUint("--frames", *f, 1, 100000);
     if (!v) return usageError("render", v.error().message);
-    size = *v;
+    flags.frames = *v;
   }
-  const float aspect = float(size.width) / float(size.height);
-  const std::string& input = args->positional[0];
-
-  // Usage errors in flags are reported before any file is read.
-  for (const char* flag : {"--time"})
-    if (auto v = args->get(flag); v && !parseFloat(flag, *v))
-      return usageError("render", parseFloat(flag, *v).error().message);
+  if (auto f = args->get("--size")) {
+    auto v = parseSize("--size", *f);
+    if (!v) return usageError("render", v.error().message);
+    flags.size = *v;
+  }
+  if (auto f = args->get("--time")) {
+    auto v = parseFloat("--time", *f);
+    if (!v) return usageError("render", v.error().message);
+    flags.time = *v;
+  }
   for (const char* flag : {"--camera", "--look-at"})
     if (auto v = args->get(flag); v && !parseVec3(flag, *v))
       return usageError("render", parseVec3(flag, *v).error().message);
+  const std::string& input = args->positional[0];
+  auto kind = documentKind(input);
+  if (!kind) return inputError(kind.error());
+  if (auto st = checkFlagsApply(*args, *kind, {{"--clip", {DocumentKind::kCharacter}},
+                                               {"--camera", {DocumentKind::kViewSpace}},
+                                               {"--look-at", {DocumentKind::kViewSpace}},
+                                               {"--frames", {DocumentKind::kScene}},
+                                               {"--asset-root", {DocumentKind::kViewSpace, DocumentKind::kScene}}});
+      !st)
+    return usageError("render", st.error().message);
+  if (*kind == DocumentKind::kScene) {  // a crowd scene: frames along its camera path
+    if (out->kind() == OutputKind::kOnePng && flags.frames.value_or(1) != 1)
+      return usageError("render", "--out " + *outFlag + " holds one frame; " + std::to_string(*flags.frames) +
+                                      " frames need a numbered pattern (frame_%04d.png), a folder or an .mp4");
+    return renderScene(*args, input, *out, flags);
+  }
+  if (out->kind() != OutputKind::kOnePng)
+    return usageError("render", "--out " + *outFlag + ": " + kindName(*kind) + " renders one PNG (NAME.png)");
+  const Size size = flags.size.value_or(Size{1024, 1024});
+  const float aspect = float(size.width) / float(size.height);
   // The output's folder made before the work, once the flags are known good.
-  if (auto st = makeParentFolder(*out); !st) return inputError(st.error());
+  if (auto st = makeParentFolder(out->file()); !st) return inputError(st.error());
 
   std::optional<Character> character;
   std::optional<LoadedViewSpace> viewSpace;
   PosedCharacter posed;
   Result<Shot> shot = Error{""};
-  if (isJson(input)) {
+  if (*kind == DocumentKind::kViewSpace) {
     ViewSpaceLoadOptions options;
     options.assetRoot = args->get("--asset-root").value_or("");
     auto loaded = loadViewSpace(input, options);
@@ -238,9 +274,9 @@ int runRender(int argc, char** argv) {
     target.endAndCopy(cb);
   });
   const std::vector<std::uint8_t> pixels = target.pixels();
-  if (auto st = gpu::writePng(*out, size.width, size.height, pixels); !st)
+  if (auto st = gpu::writePng(out->file(), size.width, size.height, pixels); !st)
     return inputError(st.error());
-  VANTAGE_INFO("wrote %s (%ux%u, %s) in %.1f ms", out->c_str(), size.width, size.height,
+  VANTAGE_INFO("wrote %s (%ux%u, %s) in %.1f ms", out->file().c_str(), size.width, size.height,
                shot->description.c_str(), sw.elapsedMs());
   return validationResult(gpu);
 }
@@ -344,13 +380,19 @@ int runView(int argc, char** argv) {
   std::optional<LoadedViewSpace> viewSpace;
   std::optional<Character> character;
   std::uint32_t clip = kNoIndex;
-  if (looksLikeScene(args->positional[0])) {
+  auto kind = documentKind(args->positional[0]);
+  if (!kind) return inputError(kind.error());
+  if (auto st = checkFlagsApply(*args, *kind, {{"--clip", {DocumentKind::kCharacter}},
+                                               {"--asset-root", {DocumentKind::kViewSpace, DocumentKind::kScene}}});
+      !st)
+    return usageError("view", st.error().message);
+  if (*kind == DocumentKind::kScene) {
     SceneLoadOptions so;
     so.assetRoot = args->get("--asset-root").value_or("");
     auto s = loadScene(args->positional[0], so);
     if (!s) return inputError(s.error());
     scene = std::move(s).value();
-  } else if (isJson(args->positional[0])) {
+  } else if (*kind == DocumentKind::kViewSpace) {
     ViewSpaceLoadOptions vso;
     vso.assetRoot = args->get("--asset-root").value_or("");
     auto v = loadViewSpace(args->positional[0], vso);
