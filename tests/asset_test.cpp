@@ -642,3 +642,54 @@ TEST(GltfImportErrors, CorruptedGlbNeverCrashes) {
 
 }  // namespace
 }  // namespace vantage
+
+namespace vantage {
+namespace {
+
+// Prefixes of each shipped GLB, each in a freshly allocated buffer of exactly its size so that
+// AddressSanitizer sees any read past it: every prefix through the first 4 KiB and around each
+// chunk boundary (64 bytes either side), and 200 spread over the rest. Each is tried as it is
+// (its header then claims more bytes than there are) and with the header's length made the
+// prefix's, so the parser itself meets a truncated JSON or binary chunk. Every one is refused
+// with one line naming the file; none is read beyond its end.
+TEST(ShippedGlbPrefixes, EachIsRefusedWithoutReadingPastItsEnd) {
+  std::vector<std::string> files;
+  for (const auto& dir : fs::directory_iterator(VANTAGE_ASSETS_DIR))
+    if (dir.is_directory())
+      for (const auto& f : fs::directory_iterator(dir.path()))
+        if (f.path().extension() == ".glb") files.push_back(f.path().string());
+  files.push_back(std::string(VANTAGE_DEMOS_DIR) + "/viewspaces/humanoid.glb");
+  ASSERT_GE(files.size(), 6u);
+  for (const std::string& file : files) {
+    const std::vector<std::uint8_t> whole = readBytes(file);
+    ASSERT_GT(whole.size(), 28u) << file;
+    std::uint32_t jsonLength = 0;
+    std::memcpy(&jsonLength, whole.data() + 12, 4);
+    std::set<std::size_t> lengths;
+    for (std::size_t n = 0; n < std::min<std::size_t>(4096, whole.size()); ++n) lengths.insert(n);
+    for (std::size_t boundary : {std::size_t(20) + jsonLength, std::size_t(28) + jsonLength, whole.size()})
+      for (std::size_t n = boundary > 64 ? boundary - 64 : 0; n <= boundary + 64 && n < whole.size(); ++n)
+        lengths.insert(n);
+    for (std::size_t k = 0; k < 200; ++k) lengths.insert(whole.size() * k / 200);
+    for (const std::size_t n : lengths) {
+      for (const bool patched : {false, true}) {
+        if (patched && n < 12) continue;
+        auto* exact = new std::uint8_t[n ? n : 1];  // exactly n bytes: ASan's redzone follows
+        std::memcpy(exact, whole.data(), n);
+        if (patched) {
+          const auto length = std::uint32_t(n);
+          std::memcpy(exact + 8, &length, 4);
+        }
+        const Result<Character> r = importGltfFromMemory(std::span<const std::uint8_t>(exact, n),
+                                                         fs::path(file).parent_path().string(), file);
+        delete[] exact;
+        ASSERT_FALSE(r.ok()) << file << ": prefix of " << n << " bytes was accepted";
+        ASSERT_EQ(r.error().message.find('\n'), std::string::npos) << r.error().message;
+        ASSERT_NE(r.error().message.find(file), std::string::npos) << r.error().message;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vantage

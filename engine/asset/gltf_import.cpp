@@ -1255,6 +1255,15 @@ Result<std::size_t> checkGlbHeader(std::span<const std::uint8_t> bytes, const st
   }
   if (length < 20 || jsonType != 0x4E4F534Au || std::uint64_t(jsonLength) + 20 > length)
     return Error{name + ": glTF binary has no valid JSON chunk"};
+  // A BIN chunk must fit, its own 8-byte header included: tinygltf checks its data against the
+  // declared length without that header, and so reads up to 8 bytes past the end.
+  const std::uint64_t binAt = 20ull + jsonLength;
+  if (binAt < length) {
+    std::uint32_t binLength = 0;
+    if (binAt + 8 <= length) std::memcpy(&binLength, bytes.data() + binAt, 4);
+    if (binAt + 8 > length || binAt + 8 + binLength > length)
+      return Error{name + ": truncated glTF binary (its BIN chunk runs past the " + str(length) + " bytes declared)"};
+  }
   if (length < bytes.size())
     VANTAGE_WARN("%s: %zu bytes after the glTF binary ignored", name.c_str(),
                  bytes.size() - length);
