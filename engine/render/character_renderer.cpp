@@ -233,7 +233,8 @@ void CharacterRenderer::update(std::uint32_t slot, std::span<const glm::mat4> pa
   assert(palette.size() == paletteCount_ && morphWeights.size() == morphWeightCount_);
   Slot& s = slots_[slot];
   std::memcpy(s.palette.mapped(), palette.data(), palette.size_bytes());
-  std::memcpy(s.morphWeights.mapped(), morphWeights.data(), morphWeights.size_bytes());
+  if (!morphWeights.empty())  // an empty span's data() may be null, which memcpy may not take
+    std::memcpy(s.morphWeights.mapped(), morphWeights.data(), morphWeights.size_bytes());
   std::memcpy(s.frame.mapped(), &frame, sizeof(frame));
   // Host-coherent memory: the queue submission that follows makes these writes visible.
 }
