@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  build-essential cmake ninja-build pkg-config git
+  # toolchain; clang and its runtimes for the sanitizer and fuzzing build (tools/sanitize.sh)
+  build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
   # Vulkan: loader + headers, lavapipe (the CPU driver), validation layers, tools
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools

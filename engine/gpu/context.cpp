@@ -11,6 +11,9 @@
 #include <mutex>
 
 #include <GLFW/glfw3.h>
+#if VANTAGE_SANITIZE
+#include <dlfcn.h>
+#endif
 
 #include "core/file.h"
 #include "core/log.h"
@@ -257,7 +260,25 @@ DeviceFeatures::DeviceFeatures(VkPhysicalDevice physical) {
   f.wideLines = have.features.features.wideLines;  // and narrower ones as line sprites
 }
 
+// Sanitizer builds (VANTAGE_SANITIZE): the loader unloads the driver and the layers with the
+// instance, and what they keep until exit would then be reported by LeakSanitizer from unknown
+// modules, past any suppression. Pinned, they keep their names (tests/sanitize/lsan.supp lists
+// them).
+namespace {
+void pinVulkanLibrariesForLeakChecks() {
+#if VANTAGE_SANITIZE
+  static const bool pinned = [] {
+    for (const char* lib : {"libvulkan_lvp.so", "libVkLayer_khronos_validation.so", "libVkLayer_MESA_device_select.so"})
+      (void)dlopen(lib, RTLD_NOW | RTLD_NODELETE);
+    return true;
+  }();
+  (void)pinned;
+#endif
+}
+}  // namespace
+
 Result<std::vector<std::string>> listDevices() {
+  pinVulkanLibrariesForLeakChecks();
   ContextOptions none;
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.apiVersion = VK_API_VERSION_1_3;
@@ -300,6 +321,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
 std::string Context::lastValidationMessage() const { return lastMessage_; }
 
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
+  pinVulkanLibrariesForLeakChecks();
   std::unique_ptr<Context> ctx(new Context());
   const bool validation = options.validation || options.syncValidation;
 

@@ -369,7 +369,11 @@ Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options
   VANTAGE_TRY(bytes, readFile(path));
   if (bytes->empty()) return Error{path + ": empty file"};
   if (bytes->size() > kMaxSceneBytes) return Error{path + ": larger than 64 MiB"};
-  VANTAGE_TRY(doc, json::parse(std::string(bytes->begin(), bytes->end()), path));
+  return parseScene(std::string(bytes->begin(), bytes->end()), path, options);
+}
+
+Result<Scene> parseScene(const std::string& text, const std::string& path, const SceneLoadOptions& options) {
+  VANTAGE_TRY(doc, json::parse(text, path));
   auto fail = [&](const Error& e) { return Error{path + ": " + e.message}; };
   if (auto st = json::requireObject(*doc, ""); !st) return fail(st.error());
   if (auto st = json::checkKeys(*doc, "", {"$schema", "format", "version", "archetypes", "crowd",

@@ -46,6 +46,8 @@ struct SceneLoadOptions {
 };
 
 Result<Scene> loadScene(const std::string& path, const SceneLoadOptions& options = {});
+// A scene from its text, as if read from `path` (its references resolve from path's folder).
+Result<Scene> parseScene(const std::string& text, const std::string& path, const SceneLoadOptions& options = {});
 
 // Lays out `characters` instances again (the grid, or seats on the stadium by ray casts).
 // Errors: more characters than seats, no seat ray hits the stadium.
