@@ -349,6 +349,28 @@ TEST_F(TempDirTest, ExternalBufferInsideTheFolderLoads) {
 // ---------------------------------------------------------------------------------------------
 // Broken and hostile input.
 
+// All textures together decode to at most GltfImportOptions::maxTexelBytes: four 64 x 64
+// images against a budget of three, the fourth dropped.
+TEST_F(TempDirTest, TexturesPastTheTexelBudgetAreDropped) {
+  writeExternalTriangle(dir_, "tri.bin", true);
+  const std::vector<std::uint8_t> texels(64 * 64 * 4, 120);
+  ASSERT_TRUE(stbi_write_png((dir_ / "t.png").c_str(), 64, 64, 4, texels.data(), 64 * 4));
+  std::string json = readText((dir_ / "tri.gltf").string());
+  const std::size_t at = json.find("\"meshes\"");
+  ASSERT_NE(at, std::string::npos);
+  json.insert(at, "\"images\": [{\"uri\": \"t.png\"}, {\"uri\": \"t.png\"}, {\"uri\": \"t.png\"}, {\"uri\": \"t.png\"}], ");
+  writeText(dir_ / "tri.gltf", json);
+  GltfImportOptions options;
+  options.maxTexelBytes = 3 * texels.size();
+  Result<Character> c = importGltf((dir_ / "tri.gltf").string(), options);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->images.size(), 3u);
+  options.maxTexelBytes = 4 * texels.size();
+  c = importGltf((dir_ / "tri.gltf").string(), options);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->images.size(), 4u);
+}
+
 // A texture may be at most 8192 texels a side: a larger one is dropped, with a warning, before it
 // is decoded (a small PNG of one colour can declare 1 GB of texels). Images one row tall here.
 TEST_F(TempDirTest, TextureWiderThan8192TexelsIsDropped) {

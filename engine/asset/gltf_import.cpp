@@ -168,14 +168,22 @@ bool loadImageCallback(tinygltf::Image* image, const int /*index*/, std::string*
 // 16384 x 16384 PNG of one colour is 0.8 MB, 1 GB decoded).
 constexpr int kMaxTextureSide = 8192;
 
-// Decodes an encoded image (PNG, JPEG, ...) into `image`; false with the reason otherwise.
-bool decodeImage(tinygltf::Image& image, int index, std::span<const std::uint8_t> encoded, std::string* why) {
+// Decodes an encoded image (PNG, JPEG, ...) into `image` if its texels fit in `budgetBytes`;
+// false with the reason otherwise.
+bool decodeImage(tinygltf::Image& image, int index, std::span<const std::uint8_t> encoded,
+                 std::uint64_t budgetBytes, std::string* why) {
   if (encoded.size() > std::size_t(std::numeric_limits<int>::max())) return *why = "encoded image too large", false;
   const int size = int(encoded.size());
   int w = 0, h = 0, comp = 0;
-  if (stbi_info_from_memory(encoded.data(), size, &w, &h, &comp) && (w > kMaxTextureSide || h > kMaxTextureSide))
+  if (!stbi_info_from_memory(encoded.data(), size, &w, &h, &comp))
+    return *why = "cannot decode (not an image format stb_image reads)", false;
+  if (w > kMaxTextureSide || h > kMaxTextureSide)
     return *why = std::to_string(w) + " x " + std::to_string(h) + " texels, more than " +
                   std::to_string(kMaxTextureSide) + " a side",
+           false;
+  if (std::uint64_t(w) * std::uint64_t(h) * 4 > budgetBytes)
+    return *why = "its texels would pass the bytes a character's textures may hold (" +
+                  std::to_string(budgetBytes) + " left)",
            false;
   std::string err, warn;
   image.as_is = false;
@@ -775,6 +783,7 @@ Result<std::uint32_t> Importer::paletteEntry(std::uint32_t node, const glm::mat4
 Status Importer::buildImages() {
   imageMap_.assign(m_.images.size(), kNoIndex);
   if (!options_.loadImages) return Ok{};
+  std::uint64_t texelBytes = 0;  // decoded so far, at most options_.maxTexelBytes
   for (std::size_t i = 0; i < m_.images.size(); ++i) {
     tinygltf::Image& image = m_.images[i];
     const std::string where = "image " + str(i);
@@ -793,13 +802,14 @@ Status Importer::buildImages() {
     Image out;
     if (encoded.empty())
       why = "no image data";
-    else if (decodeImage(image, int(i), encoded, &why) && !toRgba8(image, &out))
+    else if (decodeImage(image, int(i), encoded, options_.maxTexelBytes - std::min(texelBytes, options_.maxTexelBytes), &why) && !toRgba8(image, &out))
       why = "unsupported pixel format";
     if (!why.empty()) {
       VANTAGE_WARN("%s: %s: %s, texture ignored", name_.c_str(), where.c_str(), why.c_str());
       continue;
     }
     imageMap_[i] = std::uint32_t(c_.images.size());
+    texelBytes += out.rgba8.size();
     c_.images.push_back(std::move(out));
   }
   return Ok{};

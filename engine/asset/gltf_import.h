@@ -14,6 +14,10 @@ namespace vantage {
 
 struct GltfImportOptions {
   bool loadImages = true;  // decode textures (off for tools that only need the skeleton)
+  // All textures together decode to at most this many bytes (RGBA8); an image past it is
+  // dropped with a warning, as an unreadable one is. One file cannot list enough small, highly
+  // compressed images to exhaust memory.
+  std::uint64_t maxTexelBytes = 512ull << 20;
 };
 
 // Loads the file at `path` (extension decides text or binary; the magic is checked too).
