@@ -69,7 +69,7 @@ foreach(case version render_png validate_ok missing_file empty_file truncated_gl
              out_pattern_refused out_pattern_numbers deep_json write_fails scene_interrupt_mp4
              scene_interrupt_frames scene_missing_or_malformed gltf_float_overflow viewspace_unused_pose
              flags_not_applying scene_time command_help output_extensions control_chars duplicate_keys
-             usage_before_startup wording)
+             usage_before_startup wording faults)
   add_test(NAME cli.${case}
            COMMAND bash ${cli_script} ${case} $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
@@ -86,7 +86,10 @@ if(XVFB_RUN)
   add_test(NAME cli.view_viewspace_xvfb
            COMMAND bash ${cli_script} view_viewspace_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-  set_tests_properties(cli.view_window_xvfb cli.view_scene_xvfb cli.view_viewspace_xvfb
+  add_test(NAME cli.fault_first_frame_xvfb
+           COMMAND bash ${cli_script} fault_first_frame_xvfb $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
+                   ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  set_tests_properties(cli.view_window_xvfb cli.view_scene_xvfb cli.view_viewspace_xvfb cli.fault_first_frame_xvfb
                        PROPERTIES LABELS "cli;gpu" TIMEOUT 300)
 endif()
 

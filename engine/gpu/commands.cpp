@@ -40,6 +40,7 @@ FrameRing::~FrameRing() {
 FrameSlot& FrameRing::begin() {
   FrameSlot& s = slots_[next_];
   next_ = (next_ + 1) % size();
+  ctx_.frameBegun();
   VK_CHECK(vkWaitForFences(ctx_.device(), 1, &s.done, VK_TRUE, UINT64_MAX));
   // The fence is reset only in submit(): a frame abandoned after begin() (e.g. the swapchain
   // was out of date) leaves it signalled, so the slot's next begin() does not block forever.
@@ -70,7 +71,9 @@ void FrameRing::submit(FrameSlot& s, VkSemaphore renderFinished) {
   si.signalSemaphoreInfoCount = present ? 1 : 0;
   si.pSignalSemaphoreInfos = &signal;
   VK_CHECK(vkResetFences(ctx_.device(), 1, &s.done));
-  VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, s.done));
+  VkResult r = ctx_.injectedFault(FaultPoint::kFrameSubmit);
+  if (r == VK_SUCCESS) r = vkQueueSubmit2(ctx_.queue(), 1, &si, s.done);
+  VK_CHECK_RESULT(r, "vkQueueSubmit2");
 }
 
 void FrameRing::waitAll() {

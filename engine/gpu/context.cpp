@@ -51,8 +51,24 @@ const char* resultName(VkResult result) {
   }
 }
 
+namespace {
+VulkanFailureHandler g_failureHandler = nullptr;
+}  // namespace
+
+void setVulkanFailureHandler(VulkanFailureHandler handler) { g_failureHandler = handler; }
+
 void vulkanFailure(VkResult result, const char* call, const char* file, int line) {
-  std::fprintf(stderr, "%s:%d: %s failed: %s\n", file, line, call, resultName(result));
+  // What happened first, in words; then the call and where.
+  const char* what = "a Vulkan call failed";
+  if (result == VK_ERROR_DEVICE_LOST) what = "the GPU device was lost";
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY) what = "out of GPU memory";
+  if (result == VK_ERROR_OUT_OF_HOST_MEMORY) what = "out of memory";
+  const char* base = std::strrchr(file, '/');
+  char message[512];
+  std::snprintf(message, sizeof message, "%s (%s: %s at %s:%d)", what, resultName(result), call,
+                base ? base + 1 : file, line);
+  if (g_failureHandler) g_failureHandler(message);
+  std::fprintf(stderr, "error: %s\n", message);
   std::abort();
 }
 
@@ -323,6 +339,8 @@ std::string Context::lastValidationMessage() const { return lastMessage_; }
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
   pinVulkanLibrariesForLeakChecks();
   std::unique_ptr<Context> ctx(new Context());
+  VANTAGE_TRY(faults, FaultPlan::parse(options.faults));
+  ctx->faults_ = *faults;
   const bool validation = options.validation || options.syncValidation;
 
   std::vector<const char*> layers;
@@ -377,7 +395,9 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   ici.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   ici.ppEnabledExtensionNames = extensions.data();
   if (VkResult r = vkCreateInstance(&ici, nullptr, &ctx->instance_); r != VK_SUCCESS)
-    return Error{std::string("cannot create a Vulkan 1.3 instance: ") + resultName(r)};
+    return Error{r == VK_ERROR_INCOMPATIBLE_DRIVER
+                     ? "no Vulkan 1.3 driver found (VK_ERROR_INCOMPATIBLE_DRIVER; install mesa-vulkan-drivers)"
+                     : std::string("cannot create a Vulkan 1.3 instance: ") + resultName(r)};
 
   if (validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -562,7 +582,9 @@ void Context::endOneShot(VkCommandBuffer cb) {
   VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
   si.commandBufferInfoCount = 1;
   si.pCommandBufferInfos = &cbi;
-  VK_CHECK(vkQueueSubmit2(queue_, 1, &si, oneShotFence_));
+  VkResult r = faults_.next(FaultPoint::kSubmit);
+  if (r == VK_SUCCESS) r = vkQueueSubmit2(queue_, 1, &si, oneShotFence_);
+  VK_CHECK_RESULT(r, "vkQueueSubmit2");
   VK_CHECK(vkWaitForFences(device_, 1, &oneShotFence_, VK_TRUE, UINT64_MAX));
   VK_CHECK(vkResetFences(device_, 1, &oneShotFence_));
   vkFreeCommandBuffers(device_, oneShotPool_, 1, &cb);

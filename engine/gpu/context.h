@@ -15,6 +15,7 @@
 #include <vulkan/vulkan.h>
 
 #include "core/result.h"
+#include "gpu/faults.h"
 
 namespace vantage::gpu {
 
@@ -28,6 +29,8 @@ struct ContextOptions {
   // File the pipeline cache is loaded from and saved to ("" = no cache). A file written for
   // another device or driver, or damaged, is ignored (the cache starts empty).
   std::string pipelineCachePath;
+  // Test hook: Vulkan failures to inject (gpu/faults.h), e.g. "submit@1". "" = none.
+  std::string faults;
 };
 
 // The per-user default for pipelineCachePath: $VANTAGE_PIPELINE_CACHE, else
@@ -109,6 +112,11 @@ class Context {
   // The last such message, for test failure output.
   std::string lastValidationMessage() const;
 
+  // Test hook (ContextOptions::faults): the failure a call at `point` is to report, or
+  // VK_SUCCESS. Every allocation, buffer creation and submission asks first.
+  VkResult injectedFault(FaultPoint point) { return faults_.next(point); }
+  void frameBegun() { faults_.frameBegun(); }
+
   // Records and submits one command buffer and waits for it. For uploads, readbacks and tools;
   // never used inside a frame loop.
   template <class F>
@@ -151,6 +159,7 @@ class Context {
   VkFence oneShotFence_ = VK_NULL_HANDLE;
   std::atomic<std::uint32_t> validationMessages_{0};
   std::string lastMessage_;
+  FaultPlan faults_;
 };
 
 // Lists the physical devices this machine's Vulkan loader sees ("INDEX: NAME (TYPE)").

@@ -51,7 +51,9 @@ VkDeviceMemory allocate(Context& ctx, const VkMemoryRequirements& req, MemoryDom
   ai.allocationSize = req.size;
   ai.memoryTypeIndex = type;
   VkDeviceMemory memory;
-  VK_CHECK(vkAllocateMemory(ctx.device(), &ai, nullptr, &memory));
+  VkResult r = ctx.injectedFault(FaultPoint::kAllocateMemory);
+  if (r == VK_SUCCESS) r = vkAllocateMemory(ctx.device(), &ai, nullptr, &memory);
+  VK_CHECK_RESULT(r, "vkAllocateMemory");
   return memory;
 }
 
@@ -63,7 +65,9 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
   bci.size = size > 0 ? size : 16;  // zero-sized buffers are invalid; keep a valid handle
   bci.usage = usage;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(device_, &bci, nullptr, &buffer_));
+  VkResult r = ctx.injectedFault(FaultPoint::kCreateBuffer);
+  if (r == VK_SUCCESS) r = vkCreateBuffer(device_, &bci, nullptr, &buffer_);
+  VK_CHECK_RESULT(r, "vkCreateBuffer");
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device_, buffer_, &req);
   memory_ = allocate(ctx, req, domain, &coherent_);

@@ -399,6 +399,37 @@ PY
     expect 1 "^error: --device nothing-like-it: " "" -- render "$fig" --out "$work/x.png" --size 32x32 --device nothing-like-it
     python3 "$edit" "$scene" "$work/seat.json" --exec "d['crowd']['seatWidth'] = 0.05"
     expect 1 'crowd\.seatWidth: must be in \(0\.1, 100\)' "$work/seat.json" -- render "$work/seat.json" --out "$work/x.mp4" --asset-root / ;;
+  faults)
+    # Failures injected where they happen for real (VANTAGE_FAULTS, gpu/faults.h): each ends
+    # with one error line and exit 1, and leaves no output, finished or not.
+    VANTAGE_FAULTS=allocate-memory@1 expect 1 '^error: out of GPU memory \(VK_ERROR_OUT_OF_DEVICE_MEMORY: vkAllocateMemory' "" -- \
+      render "$fig" --out "$work/x.png" --size 64x64
+    VANTAGE_FAULTS=create-buffer@3 expect 1 '^error: out of GPU memory \(VK_ERROR_OUT_OF_DEVICE_MEMORY: vkCreateBuffer' "" -- \
+      render "$scene" --frames 4 --size 64x64 --out "$work/frames/"
+    VANTAGE_FAULTS=submit@1 expect 1 '^error: the GPU device was lost \(VK_ERROR_DEVICE_LOST: vkQueueSubmit2' "" -- \
+      render "$fig" --out "$work/x.png" --size 64x64
+    # Lost on the first frame, and mid-video with ffmpeg running: its partial file is removed.
+    VANTAGE_FAULTS=frame-submit@1 expect 1 '^error: the GPU device was lost' "" -- \
+      render "$scene" --frames 4 --size 64x64 --out "$work/wave.mp4"
+    VANTAGE_FAULTS=frame-submit@6 expect 1 '^error: the GPU device was lost' "" -- \
+      render "$scene" --frames 30 --size 64x64 --out "$work/wave.mp4"
+    VANTAGE_FAULTS=frame-submit@6 expect 1 '^error: the GPU device was lost' "" -- \
+      bench "$demos/viewspaces/sphere_1a.json" --characters 10 --frames 8 -bw 0 --size 64x64 --no-naive --json "$work/b.json"
+    left=$(ls -A "$work" | grep -vxE 'stdout|stderr|frames' || true)
+    [ -z "$left" ] && [ -z "$(ls -A "$work/frames" 2>/dev/null)" ] || fail "files left: $left $(ls -A "$work/frames")"
+    VANTAGE_FAULTS=bogus@1 expect 1 "fault 'bogus@1': expected POINT@N" "" -- render "$fig" --out "$work/x.png" --size 64x64
+    # No Vulkan driver at all; no validation layer when validation is asked for.
+    VK_ICD_FILENAMES=$work/none.json expect 1 '^error: no Vulkan 1\.3 driver found' "" -- render "$fig" --out "$work/x.png" --size 64x64
+    VK_LOADER_LAYERS_DISABLE='*validation*' expect 1 'VK_LAYER_KHRONOS_validation is not installed' "" -- \
+      render "$fig" --out "$work/x.png" --size 64x64 --validation
+    [ ! -e "$work/x.png" ] || fail "x.png written" ;;
+  fault_first_frame_xvfb)
+    # A window's first frame allocates its depth buffers: that allocation fails.
+    VANTAGE_FAULTS=allocate-memory@frame xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$fig" --size 160x120 \
+      --frames 5 >"$out" 2>"$err" </dev/null
+    got=$?
+    [ "$got" -eq 1 ] || fail "exit code $got, expected 1"
+    [ "$(grep -c '^error: ' "$err")" -eq 1 ] && grep -q '^error: out of GPU memory' "$err" || fail "no error line" ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

@@ -8,6 +8,9 @@
 #include <GLFW/glfw3.h>
 
 #include "core/log.h"
+#include "core/text.h"
+#include "frame_sink.h"
+#include "gpu/check.h"
 #include "gpu/image_io.h"
 #include "render/target.h"
 
@@ -31,14 +34,29 @@ int validationResult(const gpu::Context& gpu) {
   return kExitBadInput;
 }
 
-Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {
+gpu::ContextOptions contextOptions(const Args& args, bool presentation) {
   gpu::ContextOptions options;
   options.device = args.get("--device").value_or("");
   const char* env = std::getenv("VANTAGE_VALIDATION");
   options.validation = args.has("--validation") || (env && *env && std::string(env) != "0");
   options.presentation = presentation;
   options.pipelineCachePath = gpu::defaultPipelineCachePath();
-  auto ctx = gpu::Context::create(options);
+  if (const char* faults = std::getenv("VANTAGE_FAULTS")) options.faults = faults;
+  return options;
+}
+
+namespace {
+[[noreturn]] void onVulkanFailure(const char* message) {
+  std::fprintf(stderr, "\nerror: %s\n", printable(message).c_str());
+  FrameSink::abandonOpenMovie();  // PNGs and JSON are written atomically: nothing else is half done
+  std::_Exit(kExitBadInput);
+}
+}  // namespace
+
+void installVulkanFailureHandler() { gpu::setVulkanFailureHandler(&onVulkanFailure); }
+
+Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {
+  auto ctx = gpu::Context::create(contextOptions(args, presentation));
   if (ctx) {
     const gpu::DeviceInfo& info = (*ctx)->info();
     VANTAGE_INFO("device: %s (%s, %s)", info.name.c_str(), info.driverName.c_str(),

@@ -29,8 +29,14 @@ int usageError(const std::string& command, const std::string& message);
 int inputError(const Error& e);
 // With --validation, any validation message fails the command (it is a bug, reported as such).
 int validationResult(const gpu::Context& gpu);
-// The context for --device / --validation (or VANTAGE_VALIDATION); prints the device.
+// The context options of every GPU command: --device, --validation (or VANTAGE_VALIDATION),
+// the pipeline cache, and the test hook VANTAGE_FAULTS (gpu/faults.h).
+gpu::ContextOptions contextOptions(const Args& args, bool presentation);
+// The context for those options; prints the device.
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation);
+// A failing Vulkan call (a lost device, memory run out) ends the command cleanly: one error
+// line, an unfinished MP4 removed, exit 1.
+void installVulkanFailureHandler();
 
 // What a window frame draws. `record` gets the frame slot, the swapchain extent, the time since
 // start and `begin`, which begins rendering into the acquired image, its colour cleared to the

@@ -421,11 +421,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
 
   StartupStamps startup;
   startup.scene = msSince(processStart);
-  gpu::ContextOptions co;
-  co.device = args->get("--device").value_or("");
-  co.validation = args->has("--validation");
-  co.pipelineCachePath = gpu::defaultPipelineCachePath();
-  auto ctx = gpu::Context::create(co);
+  auto ctx = gpu::Context::create(contextOptions(*args, false));
   if (!ctx) return std::fprintf(stderr, "error: %s\n", ctx.error().message.c_str()), kExitBadInput;
   gpu::Context& gpu = **ctx;
   startup.context = msSince(processStart);

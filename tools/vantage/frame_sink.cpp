@@ -18,6 +18,9 @@
 extern char** environ;
 
 namespace vantage::cli {
+namespace {
+FrameSink* g_openMovie = nullptr;  // the MP4 being encoded, for abandonOpenMovie
+}  // namespace
 
 Result<std::unique_ptr<FrameSink>> FrameSink::open(const OutputName& out, std::uint32_t width,
                                                    std::uint32_t height, float fps) {
@@ -76,16 +79,26 @@ Result<std::unique_ptr<FrameSink>> FrameSink::open(const OutputName& out, std::u
     return Error{out.file() + ": cannot start ffmpeg (" + std::strerror(rc) + "; install ffmpeg)"};
   }
   s->pipe_ = fds[1];
+  g_openMovie = s.get();
   return s;
 }
 
-FrameSink::~FrameSink() {
+void FrameSink::abandonOpenMovie() {
+  if (g_openMovie) g_openMovie->abandon();
+}
+
+FrameSink::~FrameSink() { abandon(); }
+
+void FrameSink::abandon() {
+  if (g_openMovie == this) g_openMovie = nullptr;
   if (ffmpeg_ < 0) return;
   if (pipe_ >= 0) ::close(pipe_);
+  pipe_ = -1;
   ::kill(ffmpeg_, SIGTERM);
   int status = 0;
   while (::waitpid(ffmpeg_, &status, 0) < 0 && errno == EINTR) {
   }
+  ffmpeg_ = -1;
   ::unlink(partial_.c_str());
 }
 
@@ -116,6 +129,7 @@ Status FrameSink::close() {
   while ((got = ::waitpid(ffmpeg_, &status, 0)) < 0 && errno == EINTR) {
   }
   ffmpeg_ = -1;
+  if (g_openMovie == this) g_openMovie = nullptr;
   auto failed = [&](const std::string& why) {
     ::unlink(partial_.c_str());
     return Error{out_.file() + ": " + why};

@@ -29,9 +29,13 @@ class FrameSink {
   // Ends the output: an MP4's ffmpeg is waited for and its file takes the output's name.
   Status close();
   std::uint32_t framesWritten() const { return written_; }
+  // From a fatal-error path that will not unwind: stops the open MP4's ffmpeg and removes its
+  // partial file. Safe when none is open.
+  static void abandonOpenMovie();
 
  private:
-  FrameSink(const OutputName& out) : out_(out) {}
+  explicit FrameSink(const OutputName& out) : out_(out) {}
+  void abandon();  // an MP4 not closed: ffmpeg stopped, its partial file removed
   OutputName out_;
   std::uint32_t width_ = 0, height_ = 0, written_ = 0;
   // An MP4: ffmpeg's pid, the pipe to its stdin, the file it writes.

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "app.h"
 #include "cli.h"
 #include "commands.h"
 #include "core/text.h"
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
   // instead of killing the process mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
+  installVulkanFailureHandler();
   if (argc < 2) {
     printUsage(stderr);
     return kExitUsage;
