@@ -69,7 +69,7 @@ foreach(case version render_png validate_ok missing_file empty_file truncated_gl
              out_pattern_refused out_pattern_numbers deep_json write_fails scene_interrupt_mp4
              scene_interrupt_frames scene_missing_or_malformed gltf_float_overflow viewspace_unused_pose
              flags_not_applying scene_time command_help output_extensions control_chars duplicate_keys
-             usage_before_startup wording faults)
+             usage_before_startup wording faults deterministic_frames long_render)
   add_test(NAME cli.${case}
            COMMAND bash ${cli_script} ${case} $<TARGET_FILE:vantage> ${VANTAGE_ASSETS_DIR}
                    ${VANTAGE_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

@@ -79,6 +79,16 @@ TEST(OutputName, FoldersAreNamedAsFolders) {
   EXPECT_FALSE(OutputName::parse("a_%d/x.png").ok());  // the number belongs in the file name
 }
 
+TEST(OutputName, APngFlagTakesOnlyAPngName) {
+  EXPECT_EQ(cli::parsePngName("--png", "shot.PNG").value(), "shot.PNG");
+  EXPECT_EQ(cli::parsePngName("--png", "100%%.png").value(), "100%.png");
+  for (const char* name : {"shot.jpg", "shot_%d.png", "dir/", "shot"}) {
+    const auto r = cli::parsePngName("--screenshot", name);
+    ASSERT_FALSE(r.ok()) << name;
+    EXPECT_EQ(r.error().message, std::string("--screenshot ") + name + ": expected NAME.png");
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // JSON: nesting bounded and duplicate keys refused before any parser builds the document.
 

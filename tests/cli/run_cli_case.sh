@@ -430,6 +430,27 @@ PY
     got=$?
     [ "$got" -eq 1 ] || fail "exit code $got, expected 1"
     [ "$(grep -c '^error: ' "$err")" -eq 1 ] && grep -q '^error: out of GPU memory' "$err" || fail "no error line" ;;
+  deterministic_frames)
+    # The same frames from run to run and whatever lavapipe's thread count.
+    for threads in 1 2 default; do
+      if [ $threads = default ]; then
+        expect 0 'wrote' "" -- render "$scene" --frames 3 --time 5 --size 160x90 --out "$work/$threads/"
+      else
+        LP_NUM_THREADS=$threads expect 0 'wrote' "" -- render "$scene" --frames 3 --time 5 --size 160x90 --out "$work/$threads/"
+      fi
+    done
+    expect 0 'wrote' "" -- render "$scene" --frames 3 --time 5 --size 160x90 --out "$work/again/"
+    for f in frame_0000.png frame_0001.png frame_0002.png; do
+      for other in 2 default again; do
+        cmp -s "$work/1/$f" "$work/$other/$f" || fail "$f differs between 1 thread and $other"
+      done
+    done
+    ! cmp -s "$work/1/frame_0000.png" "$work/1/frame_0002.png" || fail "the frames do not change over time" ;;
+  long_render)
+    # 1,000 frames headless: under tools/sanitize.sh, LeakSanitizer checks the whole run.
+    expect 0 'wrote' "" -- render "$scene" --frames 1000 --size 32x32 --out "$work/long.mp4"
+    [ "$(ffprobe -v error -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$work/long.mp4")" = 1000 ] ||
+      fail "long.mp4 does not hold 1000 frames" ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac
 echo "PASS [$case_name]"

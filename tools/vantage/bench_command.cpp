@@ -120,7 +120,10 @@ Result<BenchOptions> parseOptions(const Args& args) {
     }
   o.json = args.get("--json").value_or("");
   o.csv = args.get("--csv").value_or(args.get("-bf").value_or(""));
-  o.png = args.get("--png").value_or("");
+  if (auto png = args.get("--png")) {
+    VANTAGE_TRY(name, parsePngName("--png", *png));
+    o.png = *name;
+  }
   o.frameTimes = args.has("-bt");
   o.naive = !args.has("--no-naive");
   o.shadows = !args.has("--no-shadows");

@@ -363,7 +363,11 @@ int runView(int argc, char** argv) {
   ViewerOptions vo;
   vo.maxFrames = maxFrames;
   vo.resizeAt = resizeAt;
-  vo.screenshot = args->get("--screenshot").value_or("");
+  if (auto shot = args->get("--screenshot")) {
+    auto name = parsePngName("--screenshot", *shot);
+    if (!name) return usageError("view", name.error().message);
+    vo.screenshot = *name;
+  }
   if (!vo.screenshot.empty() && !maxFrames) return usageError("view", "--screenshot needs --frames N");
   if (auto c = args->get("--click")) {  // test hook: a click at this pixel on frame 2
     auto v = parseVec3("--click", *c + ",0");

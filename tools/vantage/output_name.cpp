@@ -92,6 +92,12 @@ Result<OutputName> OutputName::parse(const std::string& out) {
   return o;
 }
 
+Result<std::string> parsePngName(const std::string& flag, const std::string& text) {
+  const Result<OutputName> out = OutputName::parse(text);
+  if (!out || out->kind() != OutputKind::kOnePng) return Error{flag + " " + text + ": expected NAME.png"};
+  return out->file();
+}
+
 std::string OutputName::frame(std::uint32_t index) const {
   if (kind_ == OutputKind::kFolder) {
     std::string n = std::to_string(index);

@@ -41,6 +41,10 @@ class OutputName {
   int width_ = 0;  // %0Nd: at least N digits, zero-padded
 };
 
+// A flag naming one PNG (bench --png, view --screenshot): the file's name, or a usage error
+// "FLAG NAME: expected NAME.png" (any case; %% is a literal %).
+Result<std::string> parsePngName(const std::string& flag, const std::string& text);
+
 // True if `name` ends in `extension` (".png"), ignoring case.
 bool hasExtension(const std::string& name, const std::string& extension);
 
