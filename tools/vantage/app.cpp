@@ -16,13 +16,18 @@
 
 namespace vantage::cli {
 
+// Messages may quote files and arguments: printed escaped (a NUL, a newline or an escape from a
+// file cannot cut or forge a line), and bounded.
+constexpr std::size_t kMaxMessageBytes = 2000;
+
 int usageError(const std::string& command, const std::string& message) {
-  std::fprintf(stderr, "vantage %s: %s (see vantage --help)\n", command.c_str(), message.c_str());
+  std::fprintf(stderr, "vantage %s: %s (see vantage %s --help)\n", command.c_str(),
+               printable(message, kMaxMessageBytes).c_str(), command.c_str());
   return kExitUsage;
 }
 
 int inputError(const Error& e) {
-  std::fprintf(stderr, "error: %s\n", e.message.c_str());
+  std::fprintf(stderr, "error: %s\n", printable(e.message, kMaxMessageBytes).c_str());
   return kExitBadInput;
 }
 

@@ -358,23 +358,20 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
                      "-bw", "-br", "-bf"},
                     {"-b", "-bt", "--validation", "--no-naive", "--no-shadows", "--layers"});
   if (!args) {
-    std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", args.error().message.c_str());
-    return kExitUsage;
+    return usageError("bench", args.error().message);
   }
   auto options = parseOptions(*args);
   if (!options) {
-    std::fprintf(stderr, "vantage bench: %s (see vantage --help)\n", options.error().message.c_str());
-    return kExitUsage;
+    return usageError("bench", options.error().message);
   }
   if (args->positional.size() != 1) {
-    std::fprintf(stderr, "vantage bench: expected VIEWSPACE.json[,VIEWSPACE.json...] (see vantage --help)\n");
-    return kExitUsage;
+    return usageError("bench", "expected VIEWSPACE.json[,VIEWSPACE.json...]");
   }
   // The outputs' folders made before the work: a path that cannot be written fails at once.
   for (const std::string* out : {&options->json, &options->csv, &options->png})
     if (!out->empty())
       if (auto st = makeParentFolder(*out); !st)
-        return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
+        return inputError(st.error());
   // A scene file, or a list of view spaces placed on the synthetic stadium grid.
   BenchScene scene;
   std::optional<Scene> loadedScene;
@@ -384,7 +381,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   if (!kind && input.find(',') == std::string::npos) return inputError(kind.error());
   if (kind && *kind == DocumentKind::kScene) {
     auto s = loadScene(args->positional[0]);
-    if (!s) return std::fprintf(stderr, "error: %s\n", s.error().message.c_str()), kExitBadInput;
+    if (!s) return inputError(s.error());
     loadedScene = std::move(s).value();
     scene.archetypes = loadedScene->crowd.archetypes;
     Scene* sc = &*loadedScene;
@@ -405,10 +402,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     std::string file;
     while (std::getline(ss, file, ',')) {
       auto loaded = loadViewSpace(file);
-      if (!loaded) return std::fprintf(stderr, "error: %s\n", loaded.error().message.c_str()), kExitBadInput;
+      if (!loaded) return inputError(loaded.error());
       auto vs = std::make_shared<const ViewSpace>(std::move(loaded->viewSpace));
       auto a = makeArchetype(loaded->character, vs, loaded->stencil);
-      if (!a) return std::fprintf(stderr, "error: %s: %s\n", file.c_str(), a.error().message.c_str()), kExitBadInput;
+      if (!a) return inputError(Error{file + ": " + a.error().message});
       scene.archetypes.push_back(std::move(a).value());
     }
     scene.layout = [](Crowd& crowd, std::uint32_t count) -> Status {
@@ -425,7 +422,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
   StartupStamps startup;
   startup.scene = msSince(processStart);
   auto ctx = gpu::Context::create(contextOptions(*args, false));
-  if (!ctx) return std::fprintf(stderr, "error: %s\n", ctx.error().message.c_str()), kExitBadInput;
+  if (!ctx) return inputError(ctx.error());
   gpu::Context& gpu = **ctx;
   startup.context = msSince(processStart);
   const char* lp = std::getenv("LP_NUM_THREADS");
@@ -437,10 +434,10 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     Crowd& crowd = crowds.emplace_back();
     crowd.archetypes = archetypes;
     if (auto st = scene.layout(crowd, count); !st)
-      return std::fprintf(stderr, "error: %s: %s\n", args->positional[0].c_str(), st.error().message.c_str()),
+      return inputError(Error{args->positional[0] + ": " + st.error().message}),
              kExitBadInput;
     if (auto st = render::SceneRenderer::checkLimits(gpu, crowd, scene.stadium); !st)
-      return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
+      return inputError(st.error());
   }
   startup.layout = msSince(processStart);
   std::vector<BenchResult> results;
@@ -531,7 +528,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
           << ',' << j["visible"] << ',' << j["triangles"] << ',' << j["speedup_vs_naive"] << "\n";
     record(writeTextFile(options->csv, csv.str()));
   }
-  if (!failure.empty()) return std::fprintf(stderr, "error: %s\n", failure.c_str()), kExitBadInput;
+  if (!failure.empty()) return inputError(Error{failure});
   return gpu.validationMessageCount() ? kExitBadInput : kExitOk;
 }
 

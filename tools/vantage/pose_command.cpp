@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app.h"
 #include "cli.h"
 #include "commands.h"
 #include "io/viewspace_json.h"
@@ -12,11 +13,7 @@ namespace vantage::cli {
 namespace {
 
 int fail(const std::string& message, int exitCode) {
-  if (exitCode == kExitUsage)
-    std::fprintf(stderr, "vantage pose: %s (see vantage --help)\n", message.c_str());
-  else
-    std::fprintf(stderr, "error: %s\n", message.c_str());
-  return exitCode;
+  return exitCode == kExitUsage ? usageError("pose", message) : inputError(Error{message});
 }
 
 nlohmann::json toJson(const LoadedViewSpace& loaded, const ViewCamera& camera,

@@ -5,6 +5,7 @@
 
 #include <tiny_gltf.h>
 
+#include "app.h"
 #include "cli.h"
 #include "commands.h"
 #include "crowd/stadium.h"
@@ -95,8 +96,7 @@ tinygltf::Model toGltf(const Character& c) {
 int runStadium(int argc, char** argv) {
   auto args = parse(argc, argv, 2, {"--out", "--rows", "--inner-radius", "--row-depth", "--row-rise"}, {});
   auto usage = [](const std::string& m) {
-    std::fprintf(stderr, "vantage stadium: %s (see vantage --help)\n", m.c_str());
-    return kExitUsage;
+    return usageError("stadium", m);
   };
   if (!args) return usage(args.error().message);
   auto out = args->get("--out");
@@ -123,10 +123,10 @@ int runStadium(int argc, char** argv) {
     if (!f) return usage(f.error().message);
     o.rowRise = *f;
   }
-  if (auto st = validateStadium(o); !st) return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
+  if (auto st = validateStadium(o); !st) return inputError(st.error());
   const Character stadium = buildStadium(o);
   if (auto st = humanoid::write(toGltf(stadium), *out); !st)
-    return std::fprintf(stderr, "error: %s\n", st.error().message.c_str()), kExitBadInput;
+    return inputError(st.error());
   std::fprintf(stderr, "wrote %s: %u rows, %zu triangles\n", out->c_str(), o.rows, stadium.indices.size() / 3);
   return kExitOk;
 }
