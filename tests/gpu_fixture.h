@@ -2,6 +2,8 @@
 // validation layer on; every warning or error it reports fails the test.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -10,10 +12,14 @@
 
 namespace vantage::test {
 
-inline std::unique_ptr<gpu::Context> makeValidatedContext(bool sync = false) {
+// `counter`, if given, counts every validation message, those reported while the context is
+// destroyed included (leaks): it must outlive the context.
+inline std::unique_ptr<gpu::Context> makeValidatedContext(bool sync = false,
+                                                          std::atomic<std::uint32_t>* counter = nullptr) {
   gpu::ContextOptions options;
   options.validation = true;
   options.syncValidation = sync;
+  options.messageCounter = counter;
   auto ctx = gpu::Context::create(options);
   if (!ctx) {
     ADD_FAILURE() << ctx.error().message;
@@ -26,16 +32,16 @@ class GpuTest : public ::testing::Test {
  protected:
   virtual bool syncValidation() const { return false; }
   void SetUp() override {
-    ctx_ = makeValidatedContext(syncValidation());
+    ctx_ = makeValidatedContext(syncValidation(), &messages_);
     ASSERT_NE(ctx_, nullptr);
   }
   void TearDown() override {
     if (!ctx_) return;
-    const std::uint32_t messages = ctx_->validationMessageCount();
     const std::string last = ctx_->lastValidationMessage();
-    ctx_.reset();  // destruction can report leaks too: count them before checking
-    EXPECT_EQ(messages, 0u) << "last validation message: " << last;
+    ctx_.reset();  // leaks are reported by the destruction itself: counted after it
+    EXPECT_EQ(messages_.load(), 0u) << "last validation message before teardown: " << last;
   }
+  std::atomic<std::uint32_t> messages_{0};  // declared before ctx_: outlives it
   std::unique_ptr<gpu::Context> ctx_;
 };
 

@@ -249,5 +249,23 @@ TEST(GpuValidationHook, CountsAnInvalidCall) {
   EXPECT_GT(ctx->validationMessageCount(), 0u);
 }
 
+// A leaked Vulkan object fails a GPU test: vkDestroyDevice reports it, after the context's own
+// count could be read, so GpuTest's teardown reads the counter that outlives the context. Here
+// a buffer is leaked on purpose through the same path, and the counter sees it.
+TEST(GpuValidationHook, CountsALeakReportedAtDestruction) {
+  std::atomic<std::uint32_t> messages{0};
+  auto ctx = test::makeValidatedContext(false, &messages);
+  ASSERT_NE(ctx, nullptr);
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = 256;
+  bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  VkBuffer leaked = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateBuffer(ctx->device(), &bci, nullptr, &leaked), VK_SUCCESS);
+  EXPECT_EQ(messages.load(), 0u);
+  EXPECT_EQ(ctx->validationMessageCount(), 0u);  // what the teardown read before: nothing yet
+  ctx.reset();
+  EXPECT_GT(messages.load(), 0u) << "the leaked VkBuffer was not reported";
+}
+
 }  // namespace
 }  // namespace vantage

@@ -326,6 +326,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
     static std::mutex mutex;
     std::lock_guard<std::mutex> lock(mutex);
     self->validationMessages_.fetch_add(1);
+    if (self->messageCounter_) self->messageCounter_->fetch_add(1);
     self->lastMessage_ = data->pMessage ? data->pMessage : "(no message)";
     std::fprintf(stderr, "vulkan validation %s: %s\n",
                  severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning",
@@ -341,6 +342,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   std::unique_ptr<Context> ctx(new Context());
   VANTAGE_TRY(faults, FaultPlan::parse(options.faults));
   ctx->faults_ = *faults;
+  ctx->messageCounter_ = options.messageCounter;
   const bool validation = options.validation || options.syncValidation;
 
   std::vector<const char*> layers;

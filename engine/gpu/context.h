@@ -31,6 +31,10 @@ struct ContextOptions {
   std::string pipelineCachePath;
   // Test hook: Vulkan failures to inject (gpu/faults.h), e.g. "submit@1". "" = none.
   std::string faults;
+  // Also counts every validation message here, those reported while the Context is destroyed
+  // included (leaked objects are reported by vkDestroyDevice): a test's fixture reads it after
+  // destruction. Must outlive the Context.
+  std::atomic<std::uint32_t>* messageCounter = nullptr;
 };
 
 // The per-user default for pipelineCachePath: $VANTAGE_PIPELINE_CACHE, else
@@ -160,6 +164,7 @@ class Context {
   std::atomic<std::uint32_t> validationMessages_{0};
   std::string lastMessage_;
   FaultPlan faults_;
+  std::atomic<std::uint32_t>* messageCounter_ = nullptr;  // ContextOptions::messageCounter
 };
 
 // Lists the physical devices this machine's Vulkan loader sees ("INDEX: NAME (TYPE)").
