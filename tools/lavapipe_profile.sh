@@ -14,7 +14,7 @@
 #
 # `blocks` counts, per fragment-shader variant, how many 4x4 blocks the rasterizer shaded (each
 # one call of the compiled shader): a measure of fill that the machine's speed hardly changes, for
-# comparing two variants of a frame where timings drift (docs/PERFORMANCE.md, ninth session). It
+# comparing two variants of a frame where timings drift (docs/PERFORMANCE.md). It
 # counts all the process draws, bench's other phases too (two runs of one bench command agreed
 # within 0.2 %): compare runs of the same command.
 # An older build (no `blocks`): run `build` again.

@@ -118,7 +118,7 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   // The map is redrawn every other frame: the frame between samples the casters of the one
   // before (they moved by one frame) and records no shadow pass, sparing lavapipe the pass's
   // setup of every caster and the barriers around it, which wait for all earlier work
-  // (docs/PERFORMANCE.md, tenth session). A frame without shadows clears the map (a 1x1 one
+  // (docs/PERFORMANCE.md). A frame without shadows clears the map (a 1x1 one
   // without the sun's shadows), and the next frame with them redraws it.
   shadowPass_[slot] = !(drawShadows_[slot] && shadowMapDrawn_);
   shadowMapDrawn_ = drawShadows_[slot] && shadowPass_[slot];
