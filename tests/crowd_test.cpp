@@ -476,7 +476,7 @@ TEST_F(GpuCrowd, BoundEnclosesEveryKeyPoseAndRandomBlends) {
     Evaluation eval;
     prepareEvaluation(*a.character, eval);
     for (int i = 0; i < 300; ++i) {
-      const glm::vec3 dir = glm::normalize(glm::vec3(n(rng), n(rng), n(rng)));
+      const glm::vec3 dir = glm::normalize(glm::vec3{n(rng), n(rng), n(rng)});
       const ViewCamera cam{a.viewSpace->defaultLookAt(), dir, 1.0f + 6.0f * std::abs(n(rng)), 2.0f * std::abs(n(rng))};
       evaluate(*a.character, *a.viewSpace, cam, a.stencil, eval);
       std::vector<SkinnedVertex> verts(a.character->vertices.size());

@@ -31,7 +31,7 @@ void fillStadiumGrid(Crowd& crowd, const StadiumGridOptions& o) {
       in.mapping = o.mapping;
       in.waveWidth = o.waveWidth;
       in.phase = 0.05f * (unit(rng) - 0.5f);  // a ragged crest
-      in.tint = glm::vec3(0.75f) + 0.25f * glm::vec3(unit(rng), unit(rng), unit(rng));
+      in.tint = glm::vec3(0.75f) + 0.25f * glm::vec3{unit(rng), unit(rng), unit(rng)};  // braces: in order
       crowd.instances.push_back(in);
     }
   }

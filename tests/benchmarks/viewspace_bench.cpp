@@ -19,7 +19,7 @@ constexpr std::uint32_t kCameras = 4096;
 
 glm::vec3 randomUnit(std::mt19937& rng) {
   std::normal_distribution<float> n;
-  return glm::normalize(glm::vec3(n(rng), n(rng), n(rng)) + glm::vec3(1e-6f));
+  return glm::normalize(glm::vec3{n(rng), n(rng), n(rng)} + glm::vec3(1e-6f));
 }
 
 // A humanoid-sized tree: a spine chain with limbs branching off, one palette entry per joint.
@@ -49,7 +49,10 @@ struct Fixture {
     ViewSampleDesc sample;
     for (std::uint32_t k = 0; k < kKeys; ++k) {
       Pose p = restPose(character);
-      for (Transform& t : p.locals) t.rotation = glm::angleAxis(angle(rng), randomUnit(rng));
+      for (Transform& t : p.locals) {  // two statements: the draws' order may not depend on the compiler
+        const float a = angle(rng);
+        t.rotation = glm::angleAxis(a, randomUnit(rng));
+      }
       desc.poses.push_back(p);
       KeyViewDesc v;
       v.id = "k" + std::to_string(k);
