@@ -55,6 +55,7 @@ vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render L
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_wave_tests SOURCES wave_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_scene_render_tests SOURCES scene_render_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
+vantage_add_test(vantage_frame_hash_tests SOURCES frame_hashes_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_culling_oracle_tests SOURCES culling_oracle_test.cpp
                  DEPENDS vantage_render vantage_io embree LABELS gpu)
 
