@@ -26,5 +26,10 @@ case $name in
 esac
 cd "$work"
 # -rss_limit_mb: an 8192-texel texture decodes to 256 MB; anything far past that is a bug.
+rc=0
 "$fuzzer" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=1048576 -dict="$dict" \
-  -print_final_stats=1 "$@" corpus seeds 2>&1 | tail -n 80
+  -print_final_stats=1 "$@" corpus seeds >fuzz.log 2>&1 || rc=$?
+# The log's end (a crash's report, the coverage and the final stats), without the dictionary
+# libFuzzer recommends.
+sed '/Recommended dictionary/,/End of recommended dictionary/d' fuzz.log | tail -n 60
+exit "$rc"
