@@ -1,4 +1,4 @@
-// The GPU crowd pipeline (issue 4): per frame, compute passes cull (one thread per instance:
+// The GPU crowd pipeline: per frame, compute passes cull (one thread per instance:
 // the frustum test, a list of the visible), map (one thread per visible character, dispatched
 // indirectly: LOD, path mapping, the impostors' pose and quad, compaction into per-(archetype,
 // LOD) draw lists, per-archetype lists of the point sprites that cast a shadow, and a list of the

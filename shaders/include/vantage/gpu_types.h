@@ -22,7 +22,7 @@ using uint = std::uint32_t;
 #endif
 
 // Work-group size of skin.comp: 64 keeps lavapipe's per-group task overhead small while
-// giving thousands of groups for a crowd (DESIGN.md section 7).
+// giving thousands of groups for a crowd (lavapipe queues a task per group and waits for all).
 #define VANTAGE_SKIN_GROUP_SIZE 64
 
 // Sentinel for "no texture" / "no morph targets".
