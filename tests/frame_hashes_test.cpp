@@ -60,19 +60,22 @@ TEST_F(FrameHashes, SmallRendersOfTheWaveMatchTheRecordedOnes) {
   const bool record = std::getenv("VANTAGE_RECORD_FRAME_HASHES") != nullptr;
   const Table table = readTable();
   if (!record && table.device != device)
-    GTEST_SKIP() << "frame hashes are recorded for '" << table.device << "', not '" << device << "'";
+    GTEST_SKIP() << "frame hashes are recorded for '" << table.device << "', not '" << device
+                 << "'";
   const VkExtent2D extent{160, 90};
   std::map<std::string, std::string> got;
   for (const std::uint32_t characters : {1000u, 10000u}) {
     const Scene scene = test::loadWaveScene(characters);
     ASSERT_TRUE(scene.hasStadium);
-    for (const render::CrowdSkinning skinning : {render::CrowdSkinning::kVertexShader, render::CrowdSkinning::kCompute}) {
+    for (const render::CrowdSkinning skinning :
+         {render::CrowdSkinning::kVertexShader, render::CrowdSkinning::kCompute}) {
       render::SceneRenderOptions options;
       options.lighting = scene.lighting;
       options.lod = scene.lod;
       options.crowd.skinning = skinning;
-      render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium, render::kOffscreenColorFormat,
-                                     render::kDepthFormat, 1, options);
+      render::SceneRenderer renderer(*ctx_, scene.crowd, &scene.stadium,
+                                     render::kOffscreenColorFormat, render::kDepthFormat, 1,
+                                     options);
       render::OffscreenTarget target(*ctx_, extent);
       // The path's wide view at three times (its far crowd), and close to the first rows
       // (meshes at both levels, skinned either way).
@@ -90,7 +93,8 @@ TEST_F(FrameHashes, SmallRendersOfTheWaveMatchTheRecordedOnes) {
           target.endAndCopy(cb);
         });
         std::ostringstream name, hash;
-        name << "wave_" << characters << "_" << (skinning == render::CrowdSkinning::kCompute ? "compute" : "vertex")
+        name << "wave_" << characters << "_"
+             << (skinning == render::CrowdSkinning::kCompute ? "compute" : "vertex")
              << (t < 0.0f ? std::string("_near") : "_t" + std::to_string(int(t)));
         hash << std::hex << fnv1a(target.pixels());
         got[name.str()] = hash.str();

@@ -27,8 +27,8 @@ using cli::OutputName;
 // --out: a name from the command line is data, never a printf format.
 
 TEST(OutputName, ConversionsOtherThanOneNumberAreRefused) {
-  for (const char* out : {"f_%s.png", "f_%n.png", "f_%d_%p.png", "100%.png", "f_%x.png", "f_%5d.png",
-                          "f_%0d.png", "f_%d_%d.png", "trailing%", "f_%ld.png"}) {
+  for (const char* out : {"f_%s.png", "f_%n.png", "f_%d_%p.png", "100%.png", "f_%x.png",
+                          "f_%5d.png", "f_%0d.png", "f_%d_%d.png", "trailing%", "f_%ld.png"}) {
     const auto r = OutputName::parse(out);
     ASSERT_FALSE(r.ok()) << out;
     EXPECT_NE(r.error().message.find("--out "), std::string::npos) << r.error().message;
@@ -67,7 +67,8 @@ TEST(OutputName, ExtensionsAreRecognisedInAnyCase) {
 }
 
 TEST(OutputName, FoldersAreNamedAsFolders) {
-  for (const char* out : {".", "..", "/", "//", "a/..", "a/.", ""}) EXPECT_FALSE(OutputName::parse(out).ok()) << out;
+  for (const char* out : {".", "..", "/", "//", "a/..", "a/.", ""})
+    EXPECT_FALSE(OutputName::parse(out).ok()) << out;
   auto r = OutputName::parse("./");
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->kind(), OutputKind::kFolder);
@@ -92,7 +93,9 @@ TEST(OutputName, APngFlagTakesOnlyAPngName) {
 // ---------------------------------------------------------------------------------------------
 // JSON: nesting bounded and duplicate keys refused before any parser builds the document.
 
-std::string nested(int depth) { return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'); }
+std::string nested(int depth) {
+  return std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']');
+}
 
 TEST(JsonStructure, NestingIsBoundedWithoutRecursion) {
   EXPECT_TRUE(checkJsonStructure(nested(kMaxJsonDepth), "x.json").ok());
@@ -102,9 +105,11 @@ TEST(JsonStructure, NestingIsBoundedWithoutRecursion) {
   EXPECT_NE(deep.error().message.find("nested deeper than 64 levels"), std::string::npos);
   // A million levels: the check itself is iterative, so it answers instead of overflowing.
   EXPECT_FALSE(checkJsonStructure(nested(1000000), "x.json").ok());
-  const Status inObject = checkJsonStructure("{\"a\": {\"b\": [1, 2, " + nested(80) + "]}}", "x.json");
+  const Status inObject =
+      checkJsonStructure("{\"a\": {\"b\": [1, 2, " + nested(80) + "]}}", "x.json");
   ASSERT_FALSE(inObject.ok());
-  EXPECT_NE(inObject.error().message.find("x.json: a.b[2][0]"), std::string::npos) << inObject.error().message;
+  EXPECT_NE(inObject.error().message.find("x.json: a.b[2][0]"), std::string::npos)
+      << inObject.error().message;
 }
 
 TEST(JsonStructure, DuplicateKeysAreRefusedWithTheirPath) {
@@ -114,12 +119,15 @@ TEST(JsonStructure, DuplicateKeysAreRefusedWithTheirPath) {
   const Status top = checkJsonStructure(R"({"a": 1, "b": {"a": 2}, "a": 3})", "x.json");
   ASSERT_FALSE(top.ok());
   EXPECT_EQ(top.error().message, "x.json: duplicate key 'a'");
-  EXPECT_TRUE(checkJsonStructure(R"({"a": {"a": {"a": 1}}, "b": [{"a": 1}, {"a": 2}]})", "x.json").ok());
+  EXPECT_TRUE(
+      checkJsonStructure(R"({"a": {"a": {"a": 1}}, "b": [{"a": 1}, {"a": 2}]})", "x.json").ok());
 }
 
 TEST(JsonStructure, MalformedTextIsReportedByPosition) {
-  EXPECT_EQ(checkJsonStructure("{\"a\": 1,,}", "x.json").error().message, "x.json: invalid JSON at byte 9");
-  EXPECT_NE(checkJsonStructure("[1e999]", "x.json").error().message.find("number overflow"), std::string::npos);
+  EXPECT_EQ(checkJsonStructure("{\"a\": 1,,}", "x.json").error().message,
+            "x.json: invalid JSON at byte 9");
+  EXPECT_NE(checkJsonStructure("[1e999]", "x.json").error().message.find("number overflow"),
+            std::string::npos);
   EXPECT_FALSE(checkJsonStructure("", "x.json").ok());
   EXPECT_FALSE(checkJsonStructure("[1] [2]", "x.json").ok());
 }
@@ -147,7 +155,9 @@ class FileTest : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  std::size_t entries() const { return std::size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator())); }
+  std::size_t entries() const {
+    return std::size_t(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+  }
   fs::path dir_;
 };
 

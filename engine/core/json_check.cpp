@@ -99,11 +99,14 @@ Status checkJsonStructure(std::string_view text, const std::string& name) {
   StructureCheck check;
   bool ok = false;
   try {
-    ok = Json::sax_parse(text.begin(), text.end(), &check, nlohmann::detail::input_format_t::json, true);
+    ok = Json::sax_parse(text.begin(), text.end(), &check, nlohmann::detail::input_format_t::json,
+                         true);
   } catch (const std::exception& e) {  // bad_alloc; the parser reports the rest through the SAX
     return Error{name + ": cannot parse JSON (" + printable(e.what(), kMaxQuotedBytes) + ")"};
   }
-  if (!ok) return Error{name + ": " + (check.problem.empty() ? std::string("invalid JSON") : check.problem)};
+  if (!ok)
+    return Error{name + ": " +
+                 (check.problem.empty() ? std::string("invalid JSON") : check.problem)};
   return Ok{};
 }
 

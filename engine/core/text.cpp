@@ -16,9 +16,15 @@ std::string printable(std::string_view text, std::size_t maxBytes) {
       continue;
     }
     switch (c) {
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default: {
         char hex[8];
         std::snprintf(hex, sizeof hex, "\\x%02x", c);

@@ -33,9 +33,10 @@ Result<FaultPlan> FaultPlan::parse(const std::string& text) {
       known = true;
     }
     if (!known)
-      return Error{"fault '" + item +
-                   "': expected POINT@N (N >= 1) or POINT@frame; points: allocate-memory, create-buffer, "
-                   "submit, frame-submit"};
+      return Error{
+          "fault '" + item +
+          "': expected POINT@N (N >= 1) or POINT@frame; points: allocate-memory, create-buffer, "
+          "submit, frame-submit"};
     start = end + 1;
   }
   return plan;

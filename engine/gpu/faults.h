@@ -37,7 +37,7 @@ class FaultPlan {
  private:
   static constexpr std::size_t kPoints = std::size_t(FaultPoint::kCount);
   std::array<std::uint64_t, kPoints> failAt_{};  // 0 = never
-  std::array<bool, kPoints> atFirstFrame_{};    // "@frame"
+  std::array<bool, kPoints> atFirstFrame_{};     // "@frame"
   std::array<std::uint64_t, kPoints> calls_{};
   bool framesBegun_ = false;
 };

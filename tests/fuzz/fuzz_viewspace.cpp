@@ -15,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!c) __builtin_trap();
     return std::make_shared<const vantage::Character>(std::move(c).value());
   }();
-  (void)vantage::parseViewSpace(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json", character);
+  (void)vantage::parseViewSpace(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json",
+                                character);
   return 0;
 }

@@ -43,14 +43,16 @@ Result<std::unique_ptr<FrameSink>> FrameSink::open(const OutputName& out, std::u
   s->partial_ = partialPathFor(out.file());
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string rate = std::to_string(fps);
-  std::vector<std::string> argv = {"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-f", "rawvideo",
-                                   "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
-                                   "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", s->partial_};
+  std::vector<std::string> argv = {
+      "ffmpeg",  "-nostdin", "-loglevel", "error", "-y",  "-f",       "rawvideo", "-pix_fmt",
+      "rgba",    "-s",       size,        "-r",    rate,  "-i",       "pipe:0",   "-c:v",
+      "libx264", "-pix_fmt", "yuv420p",   "-f",    "mp4", s->partial_};
   std::vector<char*> cargv;
   for (std::string& a : argv) cargv.push_back(a.data());
   cargv.push_back(nullptr);
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return Error{out.file() + ": cannot start ffmpeg (" + std::strerror(errno) + ")"};
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    return Error{out.file() + ": cannot start ffmpeg (" + std::strerror(errno) + ")"};
   // An ffmpeg that exits early (a bad output, a full disk) makes the next write fail, not
   // SIGPIPE end the process without a word.
   std::signal(SIGPIPE, SIG_IGN);
@@ -87,7 +89,9 @@ void FrameSink::abandonOpenMovie() {
   if (g_openMovie) g_openMovie->abandon();
 }
 
-FrameSink::~FrameSink() { abandon(); }
+FrameSink::~FrameSink() {
+  abandon();
+}
 
 void FrameSink::abandon() {
   if (g_openMovie == this) g_openMovie = nullptr;
@@ -135,8 +139,10 @@ Status FrameSink::close() {
     return Error{out_.file() + ": " + why};
   };
   if (got < 0) return failed("ffmpeg lost (" + std::string(std::strerror(errno)) + ")");
-  if (!WIFEXITED(status)) return failed("ffmpeg failed (signal " + std::to_string(WTERMSIG(status)) + ")");
-  if (WEXITSTATUS(status) != 0) return failed("ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) + ")");
+  if (!WIFEXITED(status))
+    return failed("ffmpeg failed (signal " + std::to_string(WTERMSIG(status)) + ")");
+  if (WEXITSTATUS(status) != 0)
+    return failed("ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) + ")");
   if (::rename(partial_.c_str(), out_.file().c_str()) != 0)
     return failed("cannot write (" + std::string(std::strerror(errno)) + ")");
   return Ok{};

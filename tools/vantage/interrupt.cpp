@@ -8,13 +8,15 @@ namespace {
 volatile std::sig_atomic_t g_received = 0;
 struct sigaction g_previousInt, g_previousTerm;
 
-void record(int sig) { g_received = sig; }
+void record(int sig) {
+  g_received = sig;
+}
 
 }  // namespace
 
 InterruptScope::InterruptScope() {
   g_received = 0;
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = record;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;  // writes in progress complete; the loop checks between frames
@@ -29,6 +31,8 @@ InterruptScope::~InterruptScope() {
   sigaction(SIGTERM, &g_previousTerm, nullptr);
 }
 
-int InterruptScope::received() { return g_received; }
+int InterruptScope::received() {
+  return g_received;
+}
 
 }  // namespace vantage::cli

@@ -19,7 +19,8 @@ Error bad(const std::string& out, const std::string& why) {
 bool hasExtension(const std::string& name, const std::string& extension) {
   if (name.size() < extension.size()) return false;
   return std::equal(extension.rbegin(), extension.rend(), name.rbegin(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
   });
 }
 
@@ -59,8 +60,10 @@ Result<OutputName> OutputName::parse(const std::string& out) {
   const std::filesystem::path path(literal);
   const std::string last = path.filename().string();
   const bool folderSyntax = !literal.empty() && literal.back() == '/';
-  if (literal == "/" || path.lexically_normal() == "/") return bad(out, "refusing the filesystem root");
-  if (last == "." || last == "..") return bad(out, "a folder? name it with a trailing slash (" + literal + "/)");
+  if (literal == "/" || path.lexically_normal() == "/")
+    return bad(out, "refusing the filesystem root");
+  if (last == "." || last == "..")
+    return bad(out, "a folder? name it with a trailing slash (" + literal + "/)");
   if (numberAt != std::string::npos) {
     if (!hasExtension(literal, ".png")) return bad(out, "numbered frames are PNG files");
     if (numberAt < literal.size() - last.size())
@@ -94,7 +97,8 @@ Result<OutputName> OutputName::parse(const std::string& out) {
 
 Result<std::string> parsePngName(const std::string& flag, const std::string& text) {
   const Result<OutputName> out = OutputName::parse(text);
-  if (!out || out->kind() != OutputKind::kOnePng) return Error{flag + " " + text + ": expected NAME.png"};
+  if (!out || out->kind() != OutputKind::kOnePng)
+    return Error{flag + " " + text + ": expected NAME.png"};
   return out->file();
 }
 
@@ -111,8 +115,10 @@ std::string OutputName::frame(std::uint32_t index) const {
 std::string OutputName::statsPath() const {
   switch (kind_) {
     case OutputKind::kOnePng:
-    case OutputKind::kMp4: return file_ + ".stats.json";
-    case OutputKind::kFolder: return file_ + "/stats.json";
+    case OutputKind::kMp4:
+      return file_ + ".stats.json";
+    case OutputKind::kFolder:
+      return file_ + "/stats.json";
     case OutputKind::kNumberedPngs: {
       const std::string folder = std::filesystem::path(before_).parent_path().string();
       return (folder.empty() ? std::string(".") : folder) + "/stats.json";
