@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/text.h"
-
 #include <fcntl.h>
 #include <unistd.h>
+
+#include "core/text.h"
 
 namespace vantage {
 
