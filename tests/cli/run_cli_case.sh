@@ -145,9 +145,14 @@ assert d["lod_pixels"] == [90, 40] and d["shadow_pixels"] == 16  # the defaults
 for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
               "point_sprites", "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
-              "blend_fraction_of_copy_bandwidth", "frame_times_ms", "cpu_ms_per_frame"]:
+              "blend_fraction_of_copy_bandwidth", "frame_times_ms", "cpu_ms_per_frame", "blended",
+              "lod_counts", "far_pose"]:
         assert k in r, k
     assert r["cpu_ms_per_frame"] > 0, r["cpu_ms_per_frame"]
+    # What the frame really did: every visible character at one level, the meshes blended.
+    assert len(r["lod_counts"]) == 3 and sum(r["lod_counts"]) == r["visible"], (r["lod_counts"], r["visible"])
+    assert r["blended"] == r["lod_counts"][0] + r["lod_counts"][1], (r["blended"], r["lod_counts"])
+    assert r["far_pose"] == "key-pose"
     assert set(r["gpu_ms"]) == {"cull", "finalize", "blend", "draw"}
 assert [r["characters"] for r in d["results"]] == [40, 80]
 PY

@@ -3,6 +3,7 @@
 // per character), the raster ceiling (the same triangles through a pass-through vertex shader)
 // and the bandwidth ceiling (a plain compute copy).
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,10 @@ struct BenchResult {
   double cpuMsPerFrame = 0;
   render::CrowdRenderer::PassTimes passes;
   std::uint32_t visible = 0;
+  // Of the last measured frame's visible characters: those whose pose was blended (every one
+  // drawn as a mesh), and how many each level drew (full mesh, simplified mesh, impostor).
+  std::uint32_t blended = 0;
+  std::array<std::uint32_t, VANTAGE_MAX_LODS> lodCounts{};
   std::uint64_t triangles = 0;
   std::uint64_t pointSprites = 0;  // far characters drawn as one point each (not in triangles)
   std::uint64_t lineSprites = 0;   // or as one wide line each
@@ -242,8 +247,10 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
   // millisecond at 100,000 characters (CrowdFrameSettings::timePasses), which the other three
   // quarters of the frames leave out, as the viewer's and a host's frames would.
   constexpr std::uint32_t kTimedEvery = 4;
+  std::uint32_t lastSlot = 0;
   r.frameMs = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t i) {
     ++recorded;
+    lastSlot = slot.index;
     frameSettings.timePasses = i % kTimedEvery == 0;
     crowdFrame(slot, i);
     frameSettings.timePasses = false;
@@ -258,8 +265,11 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     r.passes.blend += p.blend / passes.size();
     r.passes.draw += p.draw / passes.size();
   }
-  const auto rb = renderer.readBack();
+  const auto rb = renderer.readBack();  // the last frame's state, as lastSlot's counts
   r.visible = rb.counters.visible.x;
+  r.blended = rb.counters.visible.z;
+  const render::CrowdRenderer::FrameCounts counts = renderer.frameCounts(lastSlot);
+  for (std::size_t b = 0; b < counts.perBucket.size(); ++b) r.lodCounts[b % VANTAGE_MAX_LODS] += counts.perBucket[b];
   if (skinning == render::CrowdSkinning::kCompute && rb.counters.visible.y > renderer.skinnedCapacity())
     VANTAGE_WARN("%u characters: compute skinning output full (%u of %u vertices wanted): some "
                  "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
@@ -448,10 +458,12 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
         benchOne(gpu, scene, crowd, *options, nullptr, processStart,
                  render::CrowdSkinning::kCompute, false).medianMs;
     const BenchResult& r = results.back();
-    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, CPU %.2f ms a frame, visible %u, %llu "
+    VANTAGE_INFO("%u characters: median %.2f ms, p95 %.2f ms, CPU %.2f ms a frame, visible %u (%u blended: "
+                 "%u full, %u simplified, %u impostors), %llu "
                  "triangles, %llu point and %llu line sprites, cull %.2f / finalize %.2f / blend %.2f / draw %.2f ms GPU, "
                  "%.1f MB, naive %.1f ms",
-                 r.characters, r.medianMs, r.p95Ms, r.cpuMsPerFrame, r.visible, (unsigned long long)r.triangles,
+                 r.characters, r.medianMs, r.p95Ms, r.cpuMsPerFrame, r.visible, r.blended, r.lodCounts[0],
+                 r.lodCounts[1], r.lodCounts[2], (unsigned long long)r.triangles,
                  (unsigned long long)r.pointSprites, (unsigned long long)r.lineSprites,
                  r.passes.cull, r.passes.finalize, r.passes.blend, r.passes.draw, r.memoryMb, r.naiveMs);
   }
@@ -477,6 +489,9 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["skinning"] = "vertex_shader";
     j["compute_skinning_frame_ms"] = r.otherSkinningMs;  // "skin once", same scene and frames
     j["visible"] = r.visible;
+    j["blended"] = r.blended;
+    j["lod_counts"] = r.lodCounts;  // by level: full mesh, simplified mesh, impostor
+    j["far_pose"] = "key-pose";     // the impostor level shows each character's nearest key pose
     j["triangles"] = r.triangles;
     j["point_sprites"] = r.pointSprites;
     j["line_sprites"] = r.lineSprites;
