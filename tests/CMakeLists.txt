@@ -39,7 +39,8 @@ add_test(NAME schema.viewspace_rejects_violation
 add_test(NAME schema.scene_samples
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py
                  ${PROJECT_SOURCE_DIR}/docs/scene.schema.json ${PROJECT_SOURCE_DIR}/demos/mexican_wave/scene.json
-                 ${PROJECT_SOURCE_DIR}/demos/mexican_wave/rigid_scene.json)
+                 ${PROJECT_SOURCE_DIR}/demos/mexican_wave/rigid_scene.json
+                 ${PROJECT_SOURCE_DIR}/demos/mexican_wave/scene_near.json)
 set_tests_properties(schema.viewspace_samples schema.viewspace_rejects_violation schema.scene_samples
                      PROPERTIES LABELS cpu)
 vantage_add_test(vantage_viewspace_tests SOURCES viewspace_test.cpp DEPENDS vantage_io LABELS cpu)
