@@ -60,14 +60,6 @@ std::string oneLine(const std::string& text) {
   return printable(out, kMaxMessageBytes);  // they may quote a whole data: URI
 }
 
-bool endsWithNoCase(const std::string& s, const std::string& suffix) {
-  if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) ==
-           std::tolower(static_cast<unsigned char>(b));
-  });
-}
-
 // glTF numbers arrive as doubles and are stored as floats: each must be finite as a float (1e39
 // is a finite double and an infinite float).
 bool finite(std::span<const double> values) {
@@ -1287,7 +1279,7 @@ Result<Character> importGltfFromMemory(std::span<const std::uint8_t> bytes,
                                        const GltfImportOptions& options) {
   if (bytes.empty()) return Error{name + ": empty file"};
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-  if (!binary && endsWithNoCase(name, ".glb"))
+  if (!binary && endsWithIgnoringCase(name, ".glb"))
     return Error{name + ": not a glTF binary (bad magic)"};
   std::size_t length = bytes.size();
   if (binary) {

@@ -1,5 +1,7 @@
 #include "core/text.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 namespace vantage {
@@ -38,6 +40,13 @@ std::string printable(std::string_view text, std::size_t maxBytes) {
 
 std::string quoteText(std::string_view text, std::size_t maxBytes) {
   return "'" + printable(text, maxBytes) + "'";
+}
+
+bool endsWithIgnoringCase(std::string_view text, std::string_view suffix) {
+  if (text.size() < suffix.size()) return false;
+  return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+  });
 }
 
 }  // namespace vantage

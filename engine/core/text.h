@@ -18,4 +18,7 @@ std::string printable(std::string_view text, std::size_t maxBytes = std::string:
 inline constexpr std::size_t kMaxQuotedBytes = 80;
 std::string quoteText(std::string_view text, std::size_t maxBytes = kMaxQuotedBytes);
 
+// True if `text` ends in `suffix`, ASCII letters compared without case (".PNG" ends in ".png").
+bool endsWithIgnoringCase(std::string_view text, std::string_view suffix);
+
 }  // namespace vantage

@@ -1,7 +1,5 @@
 #include "io/scene_json.h"
 
-#include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <map>
 
@@ -350,9 +348,7 @@ constexpr std::size_t kMaxSceneBytes = 64u << 20;
 
 Result<DocumentKind> documentKind(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  const bool json = ext.size() == 5 && std::equal(ext.begin(), ext.end(), ".json", [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == b;
-  });
+  const bool json = ext.size() == 5 && endsWithIgnoringCase(ext, ".json");
   if (!json) {
     VANTAGE_RETURN_IF_ERROR(checkReadableFile(path));
     return DocumentKind::kCharacter;

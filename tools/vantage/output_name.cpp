@@ -1,8 +1,9 @@
 #include "output_name.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
+
+#include "core/text.h"
 
 namespace vantage::cli {
 namespace {
@@ -15,14 +16,6 @@ Error bad(const std::string& out, const std::string& why) {
 }
 
 }  // namespace
-
-bool hasExtension(const std::string& name, const std::string& extension) {
-  if (name.size() < extension.size()) return false;
-  return std::equal(extension.rbegin(), extension.rend(), name.rbegin(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) ==
-           std::tolower(static_cast<unsigned char>(b));
-  });
-}
 
 Result<OutputName> OutputName::parse(const std::string& out) {
   OutputName o;
@@ -65,7 +58,7 @@ Result<OutputName> OutputName::parse(const std::string& out) {
   if (last == "." || last == "..")
     return bad(out, "a folder? name it with a trailing slash (" + literal + "/)");
   if (numberAt != std::string::npos) {
-    if (!hasExtension(literal, ".png")) return bad(out, "numbered frames are PNG files");
+    if (!endsWithIgnoringCase(literal, ".png")) return bad(out, "numbered frames are PNG files");
     if (numberAt < literal.size() - last.size())
       return bad(out, "the frame number belongs in the file name, not the folder");
     o.kind_ = OutputKind::kNumberedPngs;
@@ -84,9 +77,9 @@ Result<OutputName> OutputName::parse(const std::string& out) {
     o.file_ = literal;
     return o;
   }
-  if (hasExtension(last, ".png")) {
+  if (endsWithIgnoringCase(last, ".png")) {
     o.kind_ = OutputKind::kOnePng;
-  } else if (hasExtension(last, ".mp4")) {
+  } else if (endsWithIgnoringCase(last, ".mp4")) {
     o.kind_ = OutputKind::kMp4;
   } else {
     return bad(out, "unknown extension '" + last.substr(dot) + "'");

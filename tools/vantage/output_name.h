@@ -45,7 +45,4 @@ class OutputName {
 // "FLAG NAME: expected NAME.png" (any case; %% is a literal %).
 Result<std::string> parsePngName(const std::string& flag, const std::string& text);
 
-// True if `name` ends in `extension` (".png"), ignoring case.
-bool hasExtension(const std::string& name, const std::string& extension);
-
 }  // namespace vantage::cli
