@@ -36,11 +36,12 @@ inline std::string skinningName(const ::testing::TestParamInfo<render::CrowdSkin
   return p.param == render::CrowdSkinning::kCompute ? "Compute" : "VertexShader";
 }
 
-// The shipped Mexican-wave scene with `characters` characters (fails the test if it cannot load).
-inline Scene loadWaveScene(std::uint32_t characters) {
+// A shipped Mexican-wave scene (demos/mexican_wave/FILE) with `characters` characters (fails the
+// test if it cannot load).
+inline Scene loadWaveScene(std::uint32_t characters, const std::string& file = "scene.json") {
   SceneLoadOptions options;
   options.characters = characters;
-  auto scene = loadScene(std::string(VANTAGE_DEMOS_DIR) + "/mexican_wave/scene.json", options);
+  auto scene = loadScene(std::string(VANTAGE_DEMOS_DIR) + "/mexican_wave/" + file, options);
   EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
   return scene.ok() ? std::move(scene).value() : Scene{};
 }

@@ -3,6 +3,9 @@
 // meant to keep every frame proves it does). The table is recorded for one device and driver;
 // elsewhere the test is skipped. A change meant to alter frames records a new table:
 //   VANTAGE_RECORD_FRAME_HASHES=1 build/tests/vantage_frame_hash_tests
+// A refactor checks more than the table holds with VANTAGE_FRAME_HASHES_LARGE=FILE: 1,000, 10,000
+// and 100,000 characters at 1280x720, hashes written to FILE when it does not exist (before the
+// change) and compared with it when it does (after).
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -35,9 +38,9 @@ struct Table {
   std::map<std::string, std::string> hashes;
 };
 
-Table readTable() {
+Table readTable(const std::string& path) {
   Table t;
-  std::ifstream in(kTable);
+  std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -57,15 +60,20 @@ class FrameHashes : public test::GpuTest {};
 
 TEST_F(FrameHashes, SmallRendersOfTheWaveMatchTheRecordedOnes) {
   const std::string device = ctx_->info().name + " | " + ctx_->info().driverVersion;
-  const bool record = std::getenv("VANTAGE_RECORD_FRAME_HASHES") != nullptr;
-  const Table table = readTable();
+  const char* large = std::getenv("VANTAGE_FRAME_HASHES_LARGE");
+  const std::string tablePath = large ? large : kTable;
+  const bool record = large ? !std::ifstream(tablePath).good()
+                            : std::getenv("VANTAGE_RECORD_FRAME_HASHES") != nullptr;
+  const Table table = readTable(tablePath);
   if (!record && table.device != device)
     GTEST_SKIP() << "frame hashes are recorded for '" << table.device << "', not '" << device
                  << "'";
-  const VkExtent2D extent{160, 90};
+  const VkExtent2D extent = large ? VkExtent2D{1280, 720} : VkExtent2D{160, 90};
+  const std::vector<std::uint32_t> counts =
+      large ? std::vector<std::uint32_t>{1000, 10000, 100000} : std::vector<std::uint32_t>{1000, 10000};
   std::map<std::string, std::string> got;
-  for (const std::uint32_t characters : {1000u, 10000u}) {
-    const Scene scene = test::loadWaveScene(characters);
+  for (const std::uint32_t characters : counts) {
+    const Scene scene = test::loadWaveScene(characters, characters > 20000 ? "scene_100k.json" : "scene.json");
     ASSERT_TRUE(scene.hasStadium);
     for (const render::CrowdSkinning skinning :
          {render::CrowdSkinning::kVertexShader, render::CrowdSkinning::kCompute}) {
@@ -102,7 +110,7 @@ TEST_F(FrameHashes, SmallRendersOfTheWaveMatchTheRecordedOnes) {
     }
   }
   if (record) {
-    std::ofstream out(kTable);
+    std::ofstream out(tablePath);
     out << "# FNV-1a 64 of the RGBA bytes of each frame (tests/frame_hashes_test.cpp).\n"
         << "device: " << device << "\n";
     for (const auto& [name, hash] : got) out << name << " " << hash << "\n";
@@ -110,7 +118,7 @@ TEST_F(FrameHashes, SmallRendersOfTheWaveMatchTheRecordedOnes) {
   }
   for (const auto& [name, hash] : got) {
     const auto it = table.hashes.find(name);
-    ASSERT_NE(it, table.hashes.end()) << name << " is not in " << kTable;
+    ASSERT_NE(it, table.hashes.end()) << name << " is not in " << tablePath;
     EXPECT_EQ(hash, it->second) << name << ": the frame changed";
   }
   EXPECT_EQ(got.size(), table.hashes.size());
