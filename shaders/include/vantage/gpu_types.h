@@ -321,7 +321,7 @@ VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 #define VANTAGE_IMPOSTOR_YAW_BINS 8u
 // The atlas holds its tiles at this many sizes side by side, each level half the one before
 // (64, 32, 16, 8 texels): an impostor reads the coarsest whose texels are no larger than its
-// pixels (vantage/impostor_sprite.glsl, impostorLevel).
+// pixels (vantage/impostor_sprite.glsl, atlasLevel).
 #define VANTAGE_IMPOSTOR_LEVELS 4u
 
 struct ImpostorArchetypeGpu {

@@ -53,20 +53,20 @@ float impostorTileTexels() {
 // height) on screen: the coarsest whose texels are still no larger than the pixels, on both axes
 // (level floor(log2(texels per pixel))). Level 0 where the size is not finite (a quad reaching
 // behind the camera).
-uint impostorLevel(vec4 rect, vec2 halfSize, float tileTexels) {
+uint atlasLevel(vec4 rect, vec2 halfSize, float tileTexels) {
   const vec2 perPixel = (rect.zw - rect.xy) * tileTexels / max(2.0 * halfSize, vec2(1e-3));
   const float p = min(perPixel.x, perPixel.y);
   return p >= 2.0 ? uint(min(floor(log2(p)), float(VANTAGE_IMPOSTOR_LEVELS - 1u))) : 0u;
 }
 
 // What shows an impostor quad from a camera: the atlas tile of the yaw bin `bin` (impostorYawBin)
-// in the row of its key pose at the level for its size on screen (impostorLevel), cut to the
+// in the row of its key pose at the level for its size on screen (atlasLevel), cut to the
 // part `rect` the character covers (impostorCoveredRect). lo, hi: that part's uv corners, half a
 // texel inside the tile, so no sample reaches the neighbouring one.
 void impostorTile(ImpostorQuadGpu q, uint bin, vec4 rect, vec2 halfSize, out vec2 lo, out vec2 hi) {
   const vec2 atlasSize = vec2(frame.sprites.zw);
   const float t0 = impostorTileTexels();
-  const uint level = impostorLevel(rect, halfSize, t0);
+  const uint level = atlasLevel(rect, halfSize, t0);
   const float t = t0 * exp2(-float(level));
   const vec2 tileLo = vec2(t0 * float(VANTAGE_IMPOSTOR_YAW_BINS) * (2.0 - exp2(1.0 - float(level))) + float(bin) * t,
                            float(q.tile.x) * t);
