@@ -33,6 +33,7 @@ include(VantageShaders)  # vantage_add_shaders()
 
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_program(SPIRV_VAL spirv-val REQUIRED)
+find_program(SPIRV_CROSS spirv-cross REQUIRED)  # reflection: descriptor set layouts from the shaders
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

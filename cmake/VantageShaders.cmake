@@ -1,6 +1,7 @@
 # Compiles GLSL to SPIR-V at build time (glslangValidator with a depfile, so editing an included
-# header rebuilds its users), checks each module with spirv-val, and embeds the words in a
-# static library: vantage_add_shaders(TARGET name [NAMESPACE ns] INCLUDE dir SOURCES a.comp ...).
+# header rebuilds its users), checks each module with spirv-val, reflects it (spirv-cross
+# --reflect: JSON beside it) and embeds the words, without debug names, in a static library:
+# vantage_add_shaders(TARGET name [NAMESPACE ns] INCLUDE dir SOURCES a.comp ...).
 # For shader `skin.comp` the library's header `TARGET.h` declares `ns::skin_comp` (a span of
 # words; ns defaults to vantage::shaders), and `ns::all` lists every shader with its file name.
 function(vantage_add_shaders)
@@ -19,11 +20,13 @@ function(vantage_add_shaders)
     string(REPLACE "." "_" var ${file})
     set(spv ${out_dir}/${file}.spv)
     set(hdr ${out_dir}/${file}.h)
+    # The checked and reflected module keeps its names (reflection names the bindings by them).
     add_custom_command(
-      OUTPUT ${hdr}
-      COMMAND ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} -V --target-env vulkan1.3 -g0
+      OUTPUT ${hdr} ${spv}.json
+      COMMAND ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} -V --target-env vulkan1.3
               -I${ARG_INCLUDE} --depfile ${spv}.d -o ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       COMMAND ${SPIRV_VAL} --target-env vulkan1.3 ${spv}
+      COMMAND ${SPIRV_CROSS} ${spv} --reflect --output ${spv}.json
       COMMAND ${Vulkan_GLSLANG_VALIDATOR_EXECUTABLE} -V --target-env vulkan1.3 -g0
               -I${ARG_INCLUDE} --vn ${var}_words -o ${hdr} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
@@ -51,4 +54,33 @@ function(vantage_add_shaders)
   configure_file(${gen_cpp}.in ${gen_cpp} COPYONLY)
   add_library(${ARG_TARGET} STATIC ${gen_cpp} ${headers})
   target_include_directories(${ARG_TARGET} PUBLIC ${out_dir})
+endfunction()
+
+# One descriptor set shared by some of a shader library's shaders, its layout from their
+# reflection (cmake/ReflectShaderSet.cmake): vantage_shader_set(TARGET lib NAME set SHADERS a.vert
+# a.frag ...) generates `vantage_sets/NAME.h` (namespace ns::NAME, ns as the library's: typed slots
+# named as the shaders name the bindings, kBindings, kLayout), rewritten only when the layout
+# changes.
+function(vantage_shader_set)
+  cmake_parse_arguments(ARG "" "TARGET;NAME;NAMESPACE" "SHADERS" ${ARGN})
+  if(NOT ARG_NAMESPACE)
+    set(ARG_NAMESPACE vantage::shaders)
+  endif()
+  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+  set(inputs "")
+  foreach(shader ${ARG_SHADERS})
+    list(APPEND inputs ${out_dir}/${shader}.spv.json)
+  endforeach()
+  set(header ${out_dir}/vantage_sets/${ARG_NAME}.h)
+  set(stamp ${out_dir}/vantage_sets/${ARG_NAME}.stamp)
+  add_custom_command(
+    OUTPUT ${stamp}
+    BYPRODUCTS ${header}
+    COMMAND ${CMAKE_COMMAND} -DNAME=${ARG_NAME} -DNAMESPACE=${ARG_NAMESPACE} -DOUT=${header}
+            "-DINPUTS=${inputs}" -P ${PROJECT_SOURCE_DIR}/cmake/ReflectShaderSet.cmake
+    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+    DEPENDS ${inputs} ${PROJECT_SOURCE_DIR}/cmake/ReflectShaderSet.cmake
+    COMMENT "Descriptor set ${ARG_NAME}"
+    VERBATIM)
+  target_sources(${ARG_TARGET} PRIVATE ${stamp})
 endfunction()

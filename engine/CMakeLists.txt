@@ -16,7 +16,7 @@ vantage_add_library(crowd SOURCES crowd/crowd.cpp crowd/reference.cpp crowd/scen
 vantage_add_library(io SOURCES io/json_read.cpp io/viewspace_json.cpp io/scene_json.cpp
                     DEPENDS vantage_viewspace vantage_crowd nlohmann_json::nlohmann_json)
 vantage_add_library(gpu SOURCES gpu/context.cpp gpu/resources.cpp gpu/commands.cpp gpu/pipeline.cpp
-                    gpu/swapchain.cpp gpu/image_io.cpp gpu/faults.cpp
+                    gpu/swapchain.cpp gpu/image_io.cpp gpu/faults.cpp gpu/descriptors.cpp
                     DEPENDS vantage_core Vulkan::Vulkan glfw PRIVATE_DEPENDS vantage_stb)
 vantage_add_library(render SOURCES render/character_renderer.cpp render/camera.cpp render/target.cpp
                     render/crowd_renderer.cpp render/ceilings.cpp render/impostor_atlas.cpp

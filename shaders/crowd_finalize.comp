@@ -17,7 +17,7 @@ layout(std430, set = 0, binding = 3) buffer Counters { CrowdCountersGpu counters
 layout(std430, set = 0, binding = 4) writeonly buffer ImpostorDraws { DrawCommandGpu impostorDraws[]; };
 layout(std430, set = 0, binding = 5) writeonly buffer PointDraws { DrawCommandGpu pointDraws[]; };
 layout(std430, set = 0, binding = 6) writeonly buffer ShadowPointDraws { DrawCommandGpu shadowPointDraws[]; };
-layout(std430, set = 0, binding = 7) buffer Sprites { FarSpriteClassGpu sprites[]; };
+layout(std430, set = 0, binding = 7) buffer SpriteClasses { FarSpriteClassGpu sprites[]; };
 // Per line class c: up to one record per archetype at lineDraws[c * archetypes ...], the class's
 // draw count in lineDrawCounts[c] (an indirect-count draw: after one, lavapipe 22.3 applies its
 // count buffer to later plain indirect draws of the command buffer).

@@ -42,7 +42,7 @@ layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
 layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
 // The sprites as this frame's camera sees them, for crowd_pair.comp and the line sprites.
-layout(std430, set = 0, binding = 33) writeonly buffer Sprites { FarSpriteGpu sprites[]; };
+layout(std430, set = 0, binding = 33) writeonly buffer FarSprites { FarSpriteGpu sprites[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
 #include "vantage/texels.glsl"
 mat4 instanceMatrix(uint index, int first) {

@@ -12,7 +12,7 @@ layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 28) buffer Sprites { FarSpriteClassGpu sprites[]; };
+layout(std430, set = 0, binding = 28) buffer SpriteClasses { FarSpriteClassGpu sprites[]; };
 layout(std430, set = 0, binding = 31) writeonly buffer SpriteSlots { uvec4 spriteSlots[]; };
 // As texels (lavapipe loads a storage buffer lane by lane): states (3 each, info the third),
 // the visible list, slots (CrowdSlotGpu), quads (ImpostorQuadGpu: 3 each), sprites (FarSpriteGpu: 3 each).

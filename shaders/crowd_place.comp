@@ -10,7 +10,7 @@ layout(local_size_x = VANTAGE_CROWD_GROUP_SIZE) in;
 layout(std140, set = 0, binding = 0) uniform Frame { CrowdFrameGpu frame; };
 layout(std430, set = 0, binding = 10) writeonly buffer DrawList { uvec2 drawList[]; };
 layout(std430, set = 0, binding = 11) readonly buffer Counters { CrowdCountersGpu counters; };
-layout(std430, set = 0, binding = 28) readonly buffer Sprites { FarSpriteClassGpu sprites[]; };
+layout(std430, set = 0, binding = 28) readonly buffer SpriteClasses { FarSpriteClassGpu sprites[]; };
 // The slots and quads as texels (lavapipe loads a storage buffer lane by lane): CrowdSlotGpu one
 // texel each, ImpostorQuadGpu three (tile the third).
 layout(set = 0, binding = 29) uniform usamplerBuffer slotTexels;

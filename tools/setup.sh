@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
   # Vulkan: loader + headers, lavapipe (the CPU driver), validation layers, tools
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  glslang-tools glslang-dev spirv-tools
+  glslang-tools glslang-dev spirv-tools spirv-cross
   # windowing, math, glTF
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   # geometry: ray casts, mesh simplification, convex hulls (Rademacher's view-sphere triangulation)
