@@ -19,6 +19,8 @@ vantage_add_library(gpu SOURCES gpu/context.cpp gpu/resources.cpp gpu/commands.c
                     gpu/swapchain.cpp gpu/image_io.cpp gpu/faults.cpp gpu/descriptors.cpp
                     DEPENDS vantage_core Vulkan::Vulkan glfw PRIVATE_DEPENDS vantage_stb)
 vantage_add_library(render SOURCES render/character_renderer.cpp render/camera.cpp render/target.cpp
-                    render/crowd_renderer.cpp render/ceilings.cpp render/impostor_atlas.cpp
+                    render/crowd_tables.cpp render/crowd_resources.cpp render/crowd_compute.cpp
+                    render/crowd_draw.cpp render/crowd_renderer.cpp render/crowd_instruments.cpp
+                    render/ceilings.cpp render/impostor_atlas.cpp
                     render/environment_renderer.cpp render/scene_renderer.cpp
                     DEPENDS vantage_gpu vantage_anim vantage_crowd vantage_shaders)

@@ -52,6 +52,34 @@ vantage_add_shaders(TARGET vantage_lint_shaders NAMESPACE vantage::lint_shaders
                             shaders/lint_writeonly_read.comp)
 vantage_add_test(vantage_shader_lint_tests SOURCES shader_lint_test.cpp
                  DEPENDS vantage_shaders vantage_lint_shaders LABELS cpu)
+# Descriptor sets from reflection: shaders of one set that disagree fail the merge (the build);
+# those that agree give typed slots; a slot of the wrong type does not compile.
+set(reflect_dir ${CMAKE_CURRENT_SOURCE_DIR}/reflect)
+foreach(case "agrees:a,b_agrees:ok" "type:a,b_type:binding 3 is VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER in b_type.comp but VK_DESCRIPTOR_TYPE_STORAGE_BUFFER in a.comp"
+             "name:a,b_name:binding 3 is named 'Sprites' in b_name.comp but 'Counters' in a.comp")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 inputs)
+  list(GET parts 2 expect)
+  add_test(NAME reflect.set_${name}
+           COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/ReflectShaderSet.cmake -DDIR=${reflect_dir}
+                   "-DINPUTS=${inputs}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reflect_${name}.h "-DEXPECT=${expect}"
+                   -P ${reflect_dir}/run.cmake)
+  set_tests_properties(reflect.set_${name} PROPERTIES LABELS cpu)
+endforeach()
+foreach(case wrong_slot_type right_slot_type)
+  add_test(NAME reflect.${case}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/engine
+                   ${reflect_dir}/${case}.cpp)
+  set_tests_properties(reflect.${case} PROPERTIES LABELS cpu)
+endforeach()
+# The compiler's own words for a slot of the wrong type (its exit status is not enough: any error
+# would do).
+set_tests_properties(reflect.wrong_slot_type PROPERTIES
+                     PASS_REGULAR_EXPRESSION "cannot convert[^\n]*STORAGE_BUFFER[^\n]*to[^\n]*UNIFORM_TEXEL_BUFFER")
+vantage_add_test(vantage_descriptor_tests SOURCES descriptors_test.cpp DEPENDS vantage_shaders LABELS cpu)
+vantage_add_test(vantage_crowd_tables_tests SOURCES crowd_tables_test.cpp DEPENDS vantage_render vantage_io
+                 LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_wave_tests SOURCES wave_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)

@@ -9,12 +9,13 @@
 #include <gtest/gtest.h>
 
 #include "io/scene_json.h"
+#include "render/crowd_instruments.h"
 #include "render/crowd_renderer.h"
 #include "render/target.h"
 
 namespace vantage::test {
 
-inline render::CrowdRenderer::Readback renderCrowdFrame(
+inline render::CrowdReadback renderCrowdFrame(
     gpu::Context& ctx, render::CrowdRenderer& renderer, render::OffscreenTarget& target,
     const GlobalCamera& camera, const render::CrowdFrameSettings& settings = {},
     std::vector<std::uint8_t>* pixels = nullptr) {
@@ -26,7 +27,7 @@ inline render::CrowdRenderer::Readback renderCrowdFrame(
     target.endAndCopy(cb);
   });
   if (pixels) *pixels = target.pixels();
-  return renderer.readBack();
+  return render::readBackCrowd(renderer);
 }
 
 // Both skinning modes as test parameters, named for the test list.

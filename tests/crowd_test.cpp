@@ -14,6 +14,7 @@
 #include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/viewspace_json.h"
+#include "render/crowd_instruments.h"
 #include "render/crowd_renderer.h"
 #include "render/impostor_atlas.h"
 #include "render/target.h"
@@ -71,7 +72,7 @@ GlobalCamera randomCamera(std::mt19937& rng, float minHeight) {
 class GpuCrowd : public test::GpuTest {
  protected:
   // Runs one frame (compute + draw into an offscreen target) and reads the results back.
-  render::CrowdRenderer::Readback frame(render::CrowdRenderer& r, const GlobalCamera& cam,
+  render::CrowdReadback frame(render::CrowdRenderer& r, const GlobalCamera& cam,
                                         const render::CrowdFrameSettings& settings,
                                         std::vector<std::uint8_t>* pixels = nullptr) {
     render::OffscreenTarget target(*ctx_, VkExtent2D{160, 120});

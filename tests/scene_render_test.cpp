@@ -14,6 +14,7 @@
 #include "gpu/commands.h"
 #include "gpu_fixture.h"
 #include "io/viewspace_json.h"
+#include "render/crowd_instruments.h"
 #include "render/scene_renderer.h"
 #include "render/target.h"
 
@@ -149,7 +150,7 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
       render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,
                                      render::kDepthFormat, 1, o);
       auto px = renderScene(*ctx_, renderer, v.cam);
-      const auto rb = renderer.crowd().readBack();
+      const auto rb = render::readBackCrowd(renderer.crowd());
       EXPECT_EQ(rb.slots[0].info.y % VANTAGE_MAX_LODS, 2u);
       EXPECT_EQ(rb.counters.drawCount.z + rb.lineDraws.size(), point ? 1u : 0u);  // sprite records
       // The shadow pass's point records: the character's, if it is a point sprite that casts
@@ -313,7 +314,7 @@ TEST_F(SceneRender, FarCharactersAsSpritesLookAsQuadsDoEvenAtTheEdges) {
                                    render::kDepthFormat, 1, options);
     renderScene(*ctx_, renderer, camera);  // the next frame's shadow map holds this camera's casters
     frames[i] = renderScene(*ctx_, renderer, camera);
-    const auto rb = renderer.crowd().readBack();
+    const auto rb = render::readBackCrowd(renderer.crowd());
     pointRecords[i] = rb.counters.drawCount.z;
     lineRecords[i] = rb.lineDraws.size();
     lines[i] = sprites[i] = 0;
@@ -374,7 +375,7 @@ TEST_F(SceneRender, EveryDrawnCharacterIsCountedInItsBucketAndLargeSpritesCast) 
   render::SceneRenderer renderer(*ctx_, view.scene.crowd, &view.scene.stadium, render::kOffscreenColorFormat,
                                  render::kDepthFormat, 1, options);
   renderScene(*ctx_, renderer, camera);
-  const auto rb = renderer.crowd().readBack();
+  const auto rb = render::readBackCrowd(renderer.crowd());
   const auto counts = renderer.crowd().frameCounts(0);
   std::vector<std::uint32_t> perBucket(counts.perBucket.size(), 0);
   std::uint32_t sprites = 0, casters = 0;
@@ -409,7 +410,7 @@ TEST_F(SceneRender, AViewportAwayFromTheOriginShowsTheSameFrame) {
   renderScene(*ctx_, renderer, camera);  // the shadow map holds this camera's casters
   const auto atOrigin = renderScene(*ctx_, renderer, camera);
   if (ctx_->limits().lineWidthRange[1] >= 3.0f && ctx_->limits().pointSizeRange[1] > 1.0f) {
-    ASSERT_GT(renderer.crowd().readBack().lineDraws.size(), 0u);  // wide lines (lavapipe)
+    ASSERT_GT(render::readBackCrowd(renderer.crowd()).lineDraws.size(), 0u);  // wide lines (lavapipe)
   }
 
   const VkExtent2D wide{2 * kSize.width, kSize.height};

@@ -10,6 +10,7 @@
 #include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/scene_json.h"
+#include "render/crowd_instruments.h"
 #include "render/crowd_renderer.h"
 #include "render/target.h"
 
@@ -32,7 +33,7 @@ TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
   auto frame = [&](float t) { return test::renderCrowdFrame(*ctx_, renderer, target, scene.camera(t)); };
   // Azimuth (around the wave centre) of the visible characters whose local camera is nearest
   // the crest key view.
-  auto crestAzimuth = [&](const render::CrowdRenderer::Readback& rb, std::size_t* count) {
+  auto crestAzimuth = [&](const render::CrowdReadback& rb, std::size_t* count) {
     float sx = 0.0f, sz = 0.0f;
     *count = 0;
     for (std::size_t i = 0; i < crowd.instances.size(); ++i) {

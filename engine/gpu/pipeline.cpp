@@ -15,57 +15,22 @@ VkShaderModule createShaderModule(VkDevice device, std::span<const std::uint32_t
   return module;
 }
 
-VkDescriptorSetLayout createSetLayout(VkDevice device, std::span<const Binding> bindings) {
-  std::vector<VkDescriptorSetLayoutBinding> vk;
-  for (const Binding& b : bindings)
-    vk.push_back({b.binding, b.type, b.count, b.stages, nullptr});
-  VkDescriptorSetLayoutCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  ci.bindingCount = static_cast<std::uint32_t>(vk.size());
-  ci.pBindings = vk.data();
-  VkDescriptorSetLayout layout;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &ci, nullptr, &layout));
-  return layout;
-}
-
-VkDescriptorSet allocateSet(VkDevice device, VkDescriptorPool pool, VkDescriptorSetLayout layout) {
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool;
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &layout;
-  VkDescriptorSet set;
-  VK_CHECK(vkAllocateDescriptorSets(device, &ai, &set));
-  return set;
-}
-
-VkPipelineLayout createPipelineLayout(VkDevice device, VkDescriptorSetLayout set,
-                                      std::uint32_t pushBytes, VkShaderStageFlags pushStages) {
-  const VkPushConstantRange range{pushStages, 0, pushBytes};
-  VkPipelineLayoutCreateInfo ci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  ci.setLayoutCount = 1;
-  ci.pSetLayouts = &set;
-  ci.pushConstantRangeCount = pushBytes ? 1 : 0;
-  ci.pPushConstantRanges = &range;
-  VkPipelineLayout layout;
-  VK_CHECK(vkCreatePipelineLayout(device, &ci, nullptr, &layout));
-  return layout;
-}
-
-VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout,
-                                 std::span<const std::uint32_t> spirv, VkPipelineCache cache) {
+UniquePipeline createComputePipeline(VkDevice device, const PipelineLayout& layout,
+                                     std::span<const std::uint32_t> spirv, VkPipelineCache cache) {
   VkShaderModule module = createShaderModule(device, spirv);
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   ci.stage.module = module;
   ci.stage.pName = "main";
-  ci.layout = layout;
+  ci.layout = layout.get();
   VkPipeline pipeline;
   VK_CHECK(vkCreateComputePipelines(device, cache, 1, &ci, nullptr, &pipeline));
   vkDestroyShaderModule(device, module, nullptr);
-  return pipeline;
+  return UniquePipeline(device, pipeline);
 }
 
-VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
+UniquePipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
   VkShaderModule vs = createShaderModule(device, desc.vertex);
   VkShaderModule fs = desc.fragment.empty() ? VK_NULL_HANDLE : createShaderModule(device, desc.fragment);
   VkPipelineShaderStageCreateInfo stages[2] = {
@@ -131,66 +96,12 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   ci.pDepthStencilState = &depth;
   ci.pColorBlendState = &blend;
   ci.pDynamicState = &dynamic;
-  ci.layout = desc.layout;
+  ci.layout = desc.layout->get();
   VkPipeline pipeline;
   VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &ci, nullptr, &pipeline));
   vkDestroyShaderModule(device, vs, nullptr);
   if (fs) vkDestroyShaderModule(device, fs, nullptr);
-  return pipeline;
-}
-
-DescriptorWriter& DescriptorWriter::buffer(const Buffer& b, VkDescriptorType type) {
-  buffers.push_back({b.handle(), 0, VK_WHOLE_SIZE});
-  bindings.push_back({bindings.empty() ? 0 : bindings.back().binding + 1, type, buffers.size() - 1});
-  return *this;
-}
-
-DescriptorWriter& DescriptorWriter::ssboAt(std::uint32_t binding, const Buffer& b) {
-  buffers.push_back({b.handle(), 0, VK_WHOLE_SIZE});
-  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers.size() - 1});
-  return *this;
-}
-
-DescriptorWriter& DescriptorWriter::sampled(VkSampler sampler, VkImageView view) {
-  return sampledAt(bindings.empty() ? 0 : bindings.back().binding + 1, sampler, view,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-}
-
-DescriptorWriter& DescriptorWriter::sampledAt(std::uint32_t binding, VkSampler sampler,
-                                              VkImageView view, VkImageLayout layout) {
-  images.push_back({sampler, view, layout});
-  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, images.size() - 1});
-  return *this;
-}
-
-DescriptorWriter& DescriptorWriter::texelsAt(std::uint32_t binding, VkBufferView view) {
-  texels.push_back(view);
-  bindings.push_back({binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texels.size() - 1});
-  return *this;
-}
-
-void DescriptorWriter::write(VkDevice device) const {
-  std::vector<VkWriteDescriptorSet> writes(bindings.size());
-  for (std::uint32_t i = 0; i < bindings.size(); ++i) {
-    const auto [binding, type, index] = bindings[i];
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set;
-    writes[i].dstBinding = binding;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = type;
-    if (type == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER) writes[i].pImageInfo = &images[index];
-    else if (type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) writes[i].pTexelBufferView = &texels[index];
-    else writes[i].pBufferInfo = &buffers[index];
-  }
-  vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
-}
-
-void PipelineSet::destroy() {
-  if (!device) return;
-  vkDestroyPipeline(device, pipeline, nullptr);
-  vkDestroyPipelineLayout(device, layout, nullptr);
-  vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
-  device = VK_NULL_HANDLE;
+  return UniquePipeline(device, pipeline);
 }
 
 }  // namespace vantage::gpu

@@ -104,7 +104,7 @@ void Buffer::release() {
   mapped_ = nullptr;
 }
 
-void Buffer::invalidate() {
+void Buffer::invalidate() const {
   if (coherent_ || !mapped_) return;
   VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
   range.memory = memory_;
@@ -170,14 +170,14 @@ void Image::release() {
   memory_ = VK_NULL_HANDLE;
 }
 
-VkBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format) {
+UniqueBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format) {
   VkBufferViewCreateInfo ci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
   ci.buffer = buffer.handle();
   ci.format = format;
   ci.range = VK_WHOLE_SIZE;
   VkBufferView view;
   VK_CHECK(vkCreateBufferView(device, &ci, nullptr, &view));
-  return view;
+  return UniqueBufferView(device, view);
 }
 
 Buffer uploadBuffer(Context& ctx, std::span<const std::byte> bytes, VkBufferUsageFlags usage) {

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "gpu/context.h"
+#include "gpu/handle.h"
 
 namespace vantage::gpu {
 
@@ -36,7 +37,7 @@ class Buffer {
   // Host pointer for kUpload/kReadback buffers, nullptr for kDevice.
   void* mapped() const { return mapped_; }
   // For kReadback on non-coherent memory: makes GPU writes visible to the host.
-  void invalidate();
+  void invalidate() const;
 
   template <class T>
   std::span<T> as() const {
@@ -93,10 +94,10 @@ Buffer uploadBuffer(Context& ctx, std::span<const T> data, VkBufferUsageFlags us
 }
 
 // A view of all of `buffer` (created with UNIFORM_TEXEL_BUFFER usage) as texels of `format`, for
-// a uniform texel buffer descriptor (destroy with vkDestroyBufferView). On lavapipe a shader
+// a uniform texel buffer descriptor. On lavapipe a shader
 // fetches texels in vector code, where it loads a storage buffer lane by lane, component by
 // component: read-only data that every invocation reads is cheaper as texels.
-VkBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format);
+UniqueBufferView createTexelView(VkDevice device, const Buffer& buffer, VkFormat format);
 
 // Creates a sampled RGBA8 image from pixels and leaves it in SHADER_READ_ONLY_OPTIMAL. `format`:
 // _SRGB (samples decode to linear) or _UNORM (samples as stored).

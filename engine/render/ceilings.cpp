@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 
-#include "gpu/check.h"
 #include "gpu/pipeline.h"
 #include "gpu/resources.h"
+#include "vantage_sets/copy.h"
 #include "vantage_shaders.h"
 
 namespace vantage::render {
@@ -19,22 +19,13 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
   gpu::Buffer src(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                   gpu::MemoryDomain::kDevice);
   gpu::Buffer dst(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::kDevice);
-  gpu::PipelineSet p;
-  p.device = dev;
-  constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
-  p.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs},
-                                           {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kCs}});
-  p.layout = gpu::createPipelineLayout(dev, p.setLayout, sizeof(std::uint32_t), kCs);
-  p.pipeline = gpu::createComputePipeline(dev, p.layout, shaders::copy_comp, ctx.pipelineCache());
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
-  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 1;
-  pci.poolSizeCount = 1;
-  pci.pPoolSizes = &size;
-  VkDescriptorPool pool;
-  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool));
-  const VkDescriptorSet set = gpu::allocateSet(dev, pool, p.setLayout);
-  gpu::DescriptorWriter{set}.ssbo(src).ssbo(dst).write(dev);
+  namespace set = shaders::copy;
+  const gpu::PipelineLayout layout(dev, set::kLayout, sizeof(std::uint32_t));
+  const gpu::UniquePipeline pipeline = gpu::createComputePipeline(dev, layout, shaders::copy_comp, ctx.pipelineCache());
+  const std::pair<const gpu::SetLayoutDesc*, std::uint32_t> sets[] = {{&set::kLayout, 1}};
+  const gpu::DescriptorPool pool(dev, sets);
+  const VkDescriptorSet descriptors = pool.allocate(layout);
+  gpu::DescriptorWriter(descriptors, set::kLayout).storage(set::Src, src).storage(set::Dst, dst).write(dev);
   ctx.submitAndWait([&](VkCommandBuffer cb) {
     vkCmdFillBuffer(cb, src.handle(), 0, VK_WHOLE_SIZE, 0x5A5A5A5Au);
     // The fill lands before the copies read it (and before later submissions).
@@ -48,9 +39,9 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
     ctx.submitAndWait([&](VkCommandBuffer cb) {
       if (!copy) return;
       const std::uint32_t count = std::uint32_t(bytes / 16);
-      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
-      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
-      vkCmdPushConstants(cb, p.layout, kCs, 0, sizeof count, &count);
+      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout.get(), 0, 1, &descriptors, 0, nullptr);
+      vkCmdPushConstants(cb, layout.get(), layout.pushStages(), 0, sizeof count, &count);
       vkCmdDispatch(cb, (count + 255) / 256, 1, 1);
       // This copy finishes before the next one overwrites dst (WAW across submissions).
       gpu::memoryBarrier(cb, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
@@ -63,8 +54,6 @@ double measureCopyBandwidthGBps(gpu::Context& ctx, std::uint64_t bytes, int repe
     empty = std::min(empty, timeSubmit(false));
     best = std::min(best, timeSubmit(true));
   }
-  vkDestroyDescriptorPool(dev, pool, nullptr);
-  p.destroy();
   const double seconds = std::max(best - empty, 1e-9);
   return 2.0 * double(bytes) / seconds * 1e-9;
 }

@@ -6,6 +6,8 @@
 #include "core/log.h"
 #include "gpu/check.h"
 #include "render/target.h"
+#include "vantage_sets/character_draw.h"
+#include "vantage_sets/character_skin.h"
 #include "vantage_shaders.h"
 
 namespace vantage::render {
@@ -33,14 +35,8 @@ CharacterRenderer::CharacterRenderer(gpu::Context& ctx, const Character& charact
   createSlots(framesInFlight);
 }
 
-CharacterRenderer::~CharacterRenderer() {
-  // The owner retires every frame that used these resources before destroying the renderer.
-  vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  vkDestroySampler(ctx_.device(), sampler_, nullptr);
-  vkDestroyPipeline(ctx_.device(), untextured_, nullptr);
-  skin_.destroy();
-  draw_.destroy();
-}
+// The owner retires every frame that used these resources before destroying the renderer.
+CharacterRenderer::~CharacterRenderer() = default;
 
 void CharacterRenderer::uploadStatic(const Character& c) {
   vertexCount_ = static_cast<std::uint32_t>(c.vertices.size());
@@ -112,58 +108,37 @@ void CharacterRenderer::uploadStatic(const Character& c) {
   sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.maxLod = 0.0f;
-  VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &sampler_));
+  VkSampler sampler;
+  VK_CHECK(vkCreateSampler(ctx_.device(), &sci, nullptr, &sampler));
+  sampler_ = gpu::UniqueSampler(ctx_.device(), sampler);
 }
 
 void CharacterRenderer::createPipelines(VkFormat colorFormat, VkFormat depthFormat) {
   const VkDevice dev = ctx_.device();
-  constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  constexpr VkShaderStageFlags kCs = VK_SHADER_STAGE_COMPUTE_BIT;
-  skin_.device = dev;
-  skin_.setLayout = gpu::createSetLayout(
-      dev, {{0, kSsbo, kCs}, {1, kSsbo, kCs}, {2, kSsbo, kCs}, {3, kSsbo, kCs}, {4, kSsbo, kCs},
-            {5, kSsbo, kCs}});
-  skin_.layout = gpu::createPipelineLayout(dev, skin_.setLayout, sizeof(gpu::SkinPush), kCs);
-  skin_.pipeline = gpu::createComputePipeline(dev, skin_.layout, shaders::skin_comp, ctx_.pipelineCache());
-
-  constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT;
-  constexpr VkShaderStageFlags kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
-  draw_.device = dev;
-  draw_.setLayout = gpu::createSetLayout(
-      dev, {{0, kSsbo, kVs},
-            {1, kSsbo, kVs},
-            {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVs | kFs},
-            {3, kSsbo, kFs},
-            {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
-  draw_.layout = gpu::createPipelineLayout(dev, draw_.setLayout, sizeof(gpu::DrawPush), kVs | kFs);
+  skinLayout_ = gpu::PipelineLayout(dev, shaders::character_skin::kLayout, sizeof(gpu::SkinPush));
+  skin_ = gpu::createComputePipeline(dev, skinLayout_, shaders::skin_comp, ctx_.pipelineCache());
+  drawLayout_ = gpu::PipelineLayout(dev, shaders::character_draw::kLayout, sizeof(gpu::DrawPush));
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::mesh_vert;
   desc.fragment = shaders::mesh_frag;
-  desc.layout = draw_.layout;
+  desc.layout = &drawLayout_;
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx_.pipelineCache();
   const FragmentConstants textured(colorFormat), untextured(colorFormat, false);
   desc.fragmentSpecialization = textured.info();
-  draw_.pipeline = gpu::createGraphicsPipeline(dev, desc);
+  textured_ = gpu::createGraphicsPipeline(dev, desc);
   desc.fragmentSpecialization = untextured.info();
   untextured_ = gpu::createGraphicsPipeline(dev, desc);
 }
 
 void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
   const VkDevice dev = ctx_.device();
-  // Per slot: the skin set (6 storage buffers) and a draw set per texture (3 storage buffers, the
-  // frame's uniforms, the texture).
+  // Per slot: the skin set and a draw set per texture.
   const auto textures = static_cast<std::uint32_t>(textures_.size());
-  const VkDescriptorPoolSize sizes[] = {
-      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, (6 + 3 * textures) * framesInFlight},
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, textures * framesInFlight},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, textures * framesInFlight}};
-  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = (1 + textures) * framesInFlight;
-  pci.poolSizeCount = 3;
-  pci.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
+  const std::pair<const gpu::SetLayoutDesc*, std::uint32_t> sets[] = {
+      {&skinLayout_.desc(), framesInFlight}, {&drawLayout_.desc(), textures * framesInFlight}};
+  pool_ = gpu::DescriptorPool(dev, sets);
 
   slots_.resize(framesInFlight);
   for (Slot& s : slots_) {
@@ -178,51 +153,21 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
 
-    s.skinSet = gpu::allocateSet(dev, pool_, skin_.setLayout);
-    for (std::uint32_t t = 0; t < textures; ++t) s.drawSets.push_back(gpu::allocateSet(dev, pool_, draw_.setLayout));
-
-    const VkDescriptorBufferInfo skinBuffers[] = {
-        {vertices_.handle(), 0, VK_WHOLE_SIZE},   {s.palette.handle(), 0, VK_WHOLE_SIZE},
-        {primitives_.handle(), 0, VK_WHOLE_SIZE}, {deltas_.handle(), 0, VK_WHOLE_SIZE},
-        {s.morphWeights.handle(), 0, VK_WHOLE_SIZE}, {s.skinned.handle(), 0, VK_WHOLE_SIZE}};
-    const VkDescriptorBufferInfo drawBuffers[] = {{s.skinned.handle(), 0, VK_WHOLE_SIZE},
-                                                  {uvs_.handle(), 0, VK_WHOLE_SIZE},
-                                                  {s.frame.handle(), 0, VK_WHOLE_SIZE},
-                                                  {materials_.handle(), 0, VK_WHOLE_SIZE}};
-    std::vector<VkDescriptorImageInfo> images;
-    for (const gpu::Image& t : textures_) images.push_back({sampler_, t.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-
-    std::vector<VkWriteDescriptorSet> writes;
-    for (std::uint32_t b = 0; b < 6; ++b) {
-      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      w.dstSet = s.skinSet;
-      w.dstBinding = b;
-      w.descriptorCount = 1;
-      w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      w.pBufferInfo = &skinBuffers[b];
-      writes.push_back(w);
+    s.skinSet = pool_.allocate(skinLayout_);
+    namespace skin = shaders::character_skin;
+    gpu::DescriptorWriter(s.skinSet, skin::kLayout)
+        .storage(skin::InVertices, vertices_).storage(skin::Palette, s.palette)
+        .storage(skin::Primitives, primitives_).storage(skin::Deltas, deltas_)
+        .storage(skin::Weights, s.morphWeights).storage(skin::OutVertices, s.skinned)
+        .write(dev);
+    namespace draw = shaders::character_draw;
+    for (const gpu::Image& t : textures_) {
+      s.drawSets.push_back(pool_.allocate(drawLayout_));
+      gpu::DescriptorWriter(s.drawSets.back(), draw::kLayout)
+          .storage(draw::Skinned, s.skinned).storage(draw::Uvs, uvs_).uniform(draw::Frame, s.frame)
+          .storage(draw::Materials, materials_).sampled(draw::baseColorTexture, sampler_.get(), t.view())
+          .write(dev);
     }
-    for (std::uint32_t t = 0; t < textures; ++t) {
-      for (std::uint32_t b = 0; b < 4; ++b) {
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = s.drawSets[t];
-        w.dstBinding = b;
-        w.descriptorCount = 1;
-        w.descriptorType =
-            b == 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w.pBufferInfo = &drawBuffers[b];
-        writes.push_back(w);
-      }
-      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-      w.dstSet = s.drawSets[t];
-      w.dstBinding = 4;
-      w.descriptorCount = 1;
-      w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-      w.pImageInfo = &images[t];
-      writes.push_back(w);
-    }
-    vkUpdateDescriptorSets(dev, static_cast<std::uint32_t>(writes.size()), writes.data(), 0,
-                           nullptr);
   }
 }
 
@@ -244,11 +189,11 @@ void CharacterRenderer::recordSkin(VkCommandBuffer cb, std::uint32_t slot) {
   if (vertexCount_ == 0) return;
   // This slot's skinned buffer was last read by the draw of the frame N slots ago; FrameRing
   // waited for that frame's fence, so the write below has no hazard with it.
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.pipeline);
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.layout, 0, 1, &s.skinSet, 0,
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skin_.get());
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, skinLayout_.get(), 0, 1, &s.skinSet, 0,
                           nullptr);
   const gpu::SkinPush push{vertexCount_, 0, 0, 0};
-  vkCmdPushConstants(cb, skin_.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  vkCmdPushConstants(cb, skinLayout_.get(), skinLayout_.pushStages(), 0, sizeof(push), &push);
   vkCmdDispatch(cb, (vertexCount_ + VANTAGE_SKIN_GROUP_SIZE - 1) / VANTAGE_SKIN_GROUP_SIZE, 1, 1);
   // Skinned vertices written by compute are read by vertex pulling in the draw, and may be
   // copied out for readback.
@@ -265,16 +210,15 @@ void CharacterRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot,
   VkDescriptorSet boundSet = VK_NULL_HANDLE;
   for (const Draw& d : draws_) {
     if (d.indexCount == 0) continue;
-    const VkPipeline pipeline = d.texture != 0 ? draw_.pipeline : untextured_;
+    const VkPipeline pipeline = (d.texture != 0 ? textured_ : untextured_).get();
     if (pipeline != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
     if (s.drawSets[d.texture] != boundSet)
-      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, draw_.layout, 0, 1,
+      vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, drawLayout_.get(), 0, 1,
                               &(boundSet = s.drawSets[d.texture]), 0, nullptr);
     gpu::DrawPush push{};
     push.model = placement;
     push.material = glm::uvec4(d.material, 0, 0, 0);
-    vkCmdPushConstants(cb, draw_.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                       0, sizeof(push), &push);
+    vkCmdPushConstants(cb, drawLayout_.get(), drawLayout_.pushStages(), 0, sizeof(push), &push);
     vkCmdDrawIndexed(cb, d.indexCount, 1, d.firstIndex, 0, 0);
   }
 }

@@ -74,10 +74,11 @@ class CharacterRenderer {
   std::vector<Draw> draws_;
   gpu::Buffer vertices_, uvs_, indices_, primitives_, deltas_, materials_;
   std::vector<gpu::Image> textures_;  // [0] is a 1x1 white texture
-  VkSampler sampler_ = VK_NULL_HANDLE;
-  gpu::PipelineSet skin_, draw_;  // draw_: textured materials
-  VkPipeline untextured_ = VK_NULL_HANDLE;  // draw_'s layout, no texture fetch
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  gpu::UniqueSampler sampler_;
+  gpu::PipelineLayout skinLayout_, drawLayout_;
+  gpu::UniquePipeline skin_;
+  gpu::UniquePipeline textured_, untextured_;  // drawLayout_'s: textured materials, and the rest
+  gpu::DescriptorPool pool_;
   std::vector<Slot> slots_;
 };
 

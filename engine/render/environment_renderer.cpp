@@ -9,6 +9,7 @@
 #include "crowd/shadow_receivers.h"
 #include "gpu/check.h"
 #include "render/target.h"
+#include "vantage_sets/scenery.h"
 #include "vantage_shaders.h"
 
 namespace vantage::render {
@@ -65,16 +66,12 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   vertexTexels_ = gpu::createTexelView(dev, vertices_, VK_FORMAT_R32G32B32A32_SFLOAT);
   uploadChunks(std::vector<bool>(indexCount_ / 3, true));
 
-  constexpr VkShaderStageFlags kVs = VK_SHADER_STAGE_VERTEX_BIT, kFs = VK_SHADER_STAGE_FRAGMENT_BIT;
-  scenery_.device = dev;
-  scenery_.setLayout = gpu::createSetLayout(dev, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kVs | kFs},
-                                                  {1, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kVs},
-                                                  {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFs}});
-  scenery_.layout = gpu::createPipelineLayout(dev, scenery_.setLayout, 0, 0);
+  namespace set = shaders::scenery;
+  layout_ = gpu::PipelineLayout(dev, set::kLayout);
   gpu::GraphicsPipelineDesc desc;
   desc.vertex = shaders::environment_vert;
   desc.fragment = shaders::environment_frag;
-  desc.layout = scenery_.layout;
+  desc.layout = &layout_;
   desc.colorFormat = colorFormat;
   desc.depthFormat = depthFormat;
   desc.cache = ctx.pipelineCache();
@@ -97,36 +94,23 @@ EnvironmentRenderer::EnvironmentRenderer(gpu::Context& ctx, const Character* sce
   }
 
   const auto slots = std::uint32_t(shadowMaps.size());
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-                                        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, slots},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, slots}};
-  VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = slots;
-  pci.poolSizeCount = 3;
-  pci.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(dev, &pci, nullptr, &pool_));
+  const std::pair<const gpu::SetLayoutDesc*, std::uint32_t> sets[] = {{&set::kLayout, slots}};
+  pool_ = gpu::DescriptorPool(dev, sets);
   for (std::uint32_t i = 0; i < slots; ++i) {
     frames_.emplace_back(ctx, sizeof(gpu::EnvironmentFrameGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                          MemoryDomain::kUpload);
-    const VkDescriptorSet set = gpu::allocateSet(dev, pool_, scenery_.setLayout);
-    gpu::DescriptorWriter{set}.ubo(frames_.back()).texelsAt(1, vertexTexels_)
-        .sampledAt(2, shadowSampler, shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
+    sets_.push_back(pool_.allocate(layout_));
+    gpu::DescriptorWriter(sets_.back(), set::kLayout).uniform(set::Frame, frames_.back())
+        .texels(set::vertexTexels, vertexTexels_.get())
+        .sampled(set::shadowMap, shadowSampler, shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL)
         .write(dev);
-    sets_.push_back(set);
   }
   sky_.resize(slots);
   draws_.resize(slots);
 }
 
-EnvironmentRenderer::~EnvironmentRenderer() {
-  // The owner retires every frame that used these resources before destroying the renderer.
-  vkDestroyDescriptorPool(ctx_.device(), pool_, nullptr);
-  vkDestroyBufferView(ctx_.device(), vertexTexels_, nullptr);
-  for (auto& byCulling : pipelines_)
-    for (VkPipeline p : byCulling) vkDestroyPipeline(ctx_.device(), p, nullptr);
-  for (VkPipeline p : reliefPipelines_) vkDestroyPipeline(ctx_.device(), p, nullptr);
-  scenery_.destroy();
-}
+// The owner retires every frame that used these resources before destroying the renderer.
+EnvironmentRenderer::~EnvironmentRenderer() = default;
 
 void EnvironmentRenderer::update(std::uint32_t slot, const gpu::EnvironmentFrameGpu& frame,
                                  const GlobalCamera& camera, VkExtent2D extent, const Lighting& lighting,
@@ -237,13 +221,13 @@ std::uint32_t EnvironmentRenderer::drawnTriangleCount(std::uint32_t slot) const 
 
 void EnvironmentRenderer::recordScenery(VkCommandBuffer cb, std::uint32_t slot) {
   if (indexCount_ == 0) return;
-  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, scenery_.layout, 0, 1, &sets_[slot], 0,
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &sets_[slot], 0,
                           nullptr);
   vkCmdBindIndexBuffer(cb, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   VkPipeline bound = VK_NULL_HANDLE;
   for (const Draw& d : draws_[slot]) {
     // Out of every shadow's reach: the pipeline without the lookup.
-    const VkPipeline p = d.relief ? reliefPipelines_[d.shadowed] : pipelines_[d.shadowed][d.twoSided];
+    const VkPipeline p = (d.relief ? reliefPipelines_[d.shadowed] : pipelines_[d.shadowed][d.twoSided]).get();
     if (p != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = p);
     vkCmdDrawIndexed(cb, d.indexCount, 1, d.firstIndex, 0, 0);
   }

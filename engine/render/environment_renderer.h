@@ -88,17 +88,17 @@ class EnvironmentRenderer {
   std::vector<std::vector<Draw>> draws_;  // per slot: neighbouring chunks in view, merged
   glm::vec3 boundsMin_{INFINITY}, boundsMax_{-INFINITY};
   gpu::Buffer vertices_, indices_;
-  VkBufferView vertexTexels_ = VK_NULL_HANDLE;  // vertices_ as texels (three per vertex)
+  gpu::UniqueBufferView vertexTexels_;  // vertices_ as texels (three per vertex)
   std::vector<gpu::Buffer> frames_;
-  gpu::PipelineSet scenery_;  // its layouts; the pipelines are these, all with its layout:
-  VkPipeline pipelines_[2][2] = {};  // [shadowed: looks up the shadow map][two-sided: no culling]
-  VkPipeline reliefPipelines_[2] = {};  // [shadowed]: relief steps (one-sided), if there are any
+  gpu::PipelineLayout layout_;  // the scenery's; the pipelines are these, all with its layout:
+  gpu::UniquePipeline pipelines_[2][2];  // [shadowed: looks up the shadow map][two-sided: no culling]
+  gpu::UniquePipeline reliefPipelines_[2];  // [shadowed]: relief steps (one-sided), if there are any
   struct SkyBand {
     VkClearRect rect;
     VkClearColorValue color;
   };
   std::vector<std::vector<SkyBand>> sky_;  // per slot
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  gpu::DescriptorPool pool_;
   std::vector<VkDescriptorSet> sets_;
 };
 

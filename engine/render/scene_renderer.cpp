@@ -46,18 +46,20 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   sci.compareEnable = VK_TRUE;
   sci.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-  VK_CHECK(vkCreateSampler(ctx.device(), &sci, nullptr, &shadowSampler_));
+  VkSampler sampler;
+  VK_CHECK(vkCreateSampler(ctx.device(), &sci, nullptr, &sampler));
+  shadowSampler_ = gpu::UniqueSampler(ctx.device(), sampler);
 
   CrowdRenderOptions co = options_.crowd;
   if (l.shadows) {  // without, the crowd's shaders sample nothing (the scenery's find it lit)
     co.shadowMaps = views;
-    co.shadowSampler = shadowSampler_;
+    co.shadowSampler = shadowSampler_.get();
     co.shadowPassImage = shadowPassImage_.view();
     co.shadowPixels = l.shadowPixels;
   }
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
-                                                       shadowSampler_);
+                                                       shadowSampler_.get());
   std::vector<BoundingSphere> casters;  // every character's bound over all its poses
   casters.reserve(crowd.instances.size());
   for (const Instance& in : crowd.instances) casters.push_back(worldBound(crowd.archetypes[in.archetype], in));
@@ -71,12 +73,9 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
   layers_.resize(framesInFlight);
 }
 
-SceneRenderer::~SceneRenderer() {
-  // The owner retires every frame that used these resources before destroying the renderer.
-  crowd_.reset();
-  environment_.reset();
-  vkDestroySampler(ctx_.device(), shadowSampler_, nullptr);
-}
+// The owner retires every frame that used these resources before destroying the renderer (the
+// members go in reverse order: the renderers before the sampler and images they use).
+SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::fitShadow(std::span<const BoundingSphere> casters) {
   // The box around every character's conservative bound and the scenery.
@@ -194,7 +193,7 @@ void SceneRenderer::recordBeforeRendering(VkCommandBuffer cb, std::uint32_t slot
 void SceneRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot) {
   const SceneLayers& layers = layers_[slot];
   if (layers.sky) environment_->recordSky(cb, slot);
-  crowd_->recordDraw(cb, slot, true, layers.crowd);
+  crowd_->recordDraw(cb, slot, layers.crowd);
   if (layers.scenery) environment_->recordScenery(cb, slot);
 }
 

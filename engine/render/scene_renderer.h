@@ -107,7 +107,7 @@ class SceneRenderer {
   // unless the frame draws no shadows).
   std::vector<bool> shadowPass_;
   bool shadowMapDrawn_ = false;  // the last frame redrew the map with casters: the next skips it
-  VkSampler shadowSampler_ = VK_NULL_HANDLE;
+  gpu::UniqueSampler shadowSampler_;
   std::unique_ptr<CrowdRenderer> crowd_;
   std::unique_ptr<EnvironmentRenderer> environment_;
 };

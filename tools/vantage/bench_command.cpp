@@ -29,6 +29,7 @@
 #include "io/scene_json.h"
 #include "io/viewspace_json.h"
 #include "render/ceilings.h"
+#include "render/crowd_instruments.h"
 #include "render/crowd_renderer.h"
 #include "render/scene_renderer.h"
 #include "render/target.h"
@@ -265,7 +266,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     r.passes.blend += p.blend / passes.size();
     r.passes.draw += p.draw / passes.size();
   }
-  const auto rb = renderer.readBack();  // the last frame's state, as lastSlot's counts
+  const auto rb = render::readBackCrowd(renderer);  // the last frame's state, as lastSlot's counts
   r.visible = rb.counters.visible.x;
   r.blended = rb.counters.visible.z;
   const render::CrowdRenderer::FrameCounts counts = renderer.frameCounts(lastSlot);
@@ -328,19 +329,21 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
     if (auto st = gpu::writePng(o.png, extent.width, extent.height, px); !st) r.pngError = st.error().message;
   }
   // Raster ceiling: the same records (the last frame's draw lists) with a pass-through shader.
+  render::CrowdRasterCeiling rasterCeiling(renderer);
   const auto ceiling = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
     targets[slot.index]->begin(slot.cmd, sky);
-    renderer.recordDraw(slot.cmd, slot.index, false);
+    rasterCeiling.record(slot.cmd, slot.index);
     targets[slot.index]->end(slot.cmd);
   }, std::max(5u, o.frames / 3), false);
   r.ceilingMs = percentile(ceiling, 0.5);
   if (o.naive) {
     // The naive frames draw only the characters (the shadow map keeps the last GPU frame's).
+    render::NaiveCrowdBaseline baseline(renderer, ring.size());
     const auto naive = runFrames(ring, o, [&](gpu::FrameSlot& slot, std::uint32_t) {
       const GlobalCamera cam = scene.camera(t);
       sceneRenderer.update(slot.index, cam, extent);
       targets[slot.index]->begin(slot.cmd, sky);
-      renderer.recordNaive(slot.cmd, slot.index, cam, extent);
+      baseline.record(slot.cmd, slot.index, cam, extent);
       targets[slot.index]->end(slot.cmd);
     }, std::max(3u, o.frames / 5), false);
     r.naiveMs = percentile(naive, 0.5);

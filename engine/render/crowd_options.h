@@ -1,0 +1,98 @@
+// What a crowd renderer is built with (CrowdRenderOptions) and given each frame
+// (CrowdFrameSettings, CrowdShadow), and which of its draws a pass records (CrowdParts).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "core/lighting.h"
+#include "crowd/crowd.h"
+#include "crowd/reference.h"
+
+namespace vantage::render {
+
+// Where crowd vertices are skinned. Measured on lavapipe in the same runs (docs/PERFORMANCE.md):
+// compute ("skin once") wins at 1,000 characters, the vertex shader at 10,000 and beyond, where
+// the extra pass costs more than the cheaper draw saves. The vertex shader is the default.
+enum class CrowdSkinning { kVertexShader, kCompute };
+
+struct CrowdRenderOptions {
+  CrowdSkinning skinning = CrowdSkinning::kVertexShader;
+  // Compute skinning's output, in vertices (32 bytes each); 0 = instances * 48, within
+  // [65,536, 3,000,000]. Characters beyond it are not drawn (Readback::counters.visible.y tells).
+  std::uint32_t maxSkinnedVertices = 0;
+  // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
+  // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
+  bool impostors = true;
+  // Impostors at most this many pixels tall whose square lies wholly in view are drawn as one
+  // point sprite each (one vertex instead of a quad's four and two triangles: on lavapipe quads
+  // only cost a third more at 100,000 characters; up to 40 px rather than 24, 13 % less at 10,000).
+  // The default takes every impostor of the default LOD thresholds. 0, or a device without large
+  // points: quads only.
+  float pointSpritePixels = 40.0f;
+  // Of those, draw the ones narrower than the widest line as wide lines instead (a device with
+  // wideLines): lavapipe rasterizes a line as one rectangle as tall as the character and only
+  // as wide, where a point's square is as wide as it is tall (docs/PERFORMANCE.md).
+  bool lineSprites = true;
+  // And draw two neighbours (instances 2k, 2k + 1: seats side by side) that are both line
+  // sprites side by side on screen as one line around both: a fifth fewer of the sprites' 4x4
+  // blocks at 100,000 characters (docs/PERFORMANCE.md). Where they overlap, the split between
+  // them cuts what reaches across (a far character's hand).
+  bool pairSprites = true;
+  // Impostors whose frame is smaller on screen than this (pixels: the side of its square) cast no
+  // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
+  // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
+  // thousands) and 0.1-0.6 % of a 100,000-character one (stand glimpsed between far characters),
+  // for about 5 ms less CPU time a 100,000-character frame (docs/PERFORMANCE.md). 0: all cast.
+  // SceneRenderer takes it from Lighting::shadowPixels (a scene's lights.sun.shadowPixels).
+  float shadowPixels = 16.0f;
+  // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
+  // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
+  // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
+  std::vector<VkImageView> shadowMaps;
+  VkSampler shadowSampler = VK_NULL_HANDLE;
+  // What the shadow pass's own sets hold at the shadow map's binding (never read; required with
+  // shadow maps): any depth image in DEPTH_STENCIL_READ_ONLY_OPTIMAL other than the map being
+  // drawn (binding that one makes llvmpipe recompile its shaders every frame).
+  VkImageView shadowPassImage = VK_NULL_HANDLE;
+};
+
+// The sun's shadow map for one frame: the crowd is drawn into it from the light (recordShadow)
+// and the colour pass samples it.
+struct CrowdShadow {
+  glm::mat4 viewProj{1.0f};  // world -> shadow map clip space (orthographic)
+  glm::vec3 eye{0.0f};       // a point far back along the light: impostors face it
+  float strength = 0.0f;     // 0: unshadowed
+  float depthBias = 0.0f;    // in shadow-map depth units
+  float normalOffset = 0.0f; // world units
+  glm::vec2 mapSize{1.0f};   // the shadow map's width and height (pixels)
+};
+
+struct CrowdFrameSettings {
+  bool cull = true;  // off: every instance is visible (tests of the evaluation passes)
+  LodThresholds lod;
+  Lighting lighting;
+  CrowdShadow shadow;  // used when the renderer was given shadow maps
+  // The viewer's controls: every archetype's r and weighting mode (barycentric only where the
+  // view space has a hull), and colouring by LOD.
+  std::optional<StencilOptions> stencil;
+  bool lodColors = false;
+  // Where recordDraw's viewport starts in the framebuffer (line sprites place their texels by
+  // pixel position); its size is update's `viewport`.
+  VkOffset2D viewportOffset{0, 0};
+  // Write this frame's pass timestamps (passTimes). Not free on lavapipe: each timestamp flushes
+  // what was recorded before it, and the one after the draws splits the colour pass in two
+  // (about 1 ms of a 100,000-character frame; docs/PERFORMANCE.md): time a sample of frames.
+  bool timePasses = false;
+};
+
+// Which of the crowd's draws a pass records (all by default).
+struct CrowdParts {
+  bool meshes = true, impostors = true;
+};
+
+}  // namespace vantage::render
