@@ -5,7 +5,7 @@
 // rectangle (strictLines: Vulkan's rectangular lines), which a point sprite's square exceeds by
 // the part's height less its width; it holds every pixel centre inside the part and no margin
 // (the fragment shader would cut a margin away, and one reaching into the next row or column of
-// 4x4 blocks costs their fragment shader calls: docs/PERFORMANCE.md). Where
+// 4x4 blocks costs their fragment shader calls: docs/perf/journal.md). Where
 // lines are not strict (parallelograms whose columns start at a pixel, whose ends may leave out
 // a row) the line is a pixel wider (CrowdRenderer) and the segment reaches kMargin (half a
 // pixel) past each end. A pair of neighbours (crowd_pair.comp) is one line around both

@@ -3,7 +3,7 @@
 // their width on screen (FarSpriteClassGpu) and counted, for finalize to lay the classes out.
 // Neighbours 2k and 2k + 1 (seats side by side in the stadium's layout) that are both sprites,
 // side by side on screen, become one line sprite as wide as both (fewer 4x4 blocks than two:
-// docs/PERFORMANCE.md, fill model): the even one's entry draws the pair, the odd one has none.
+// docs/perf/journal.md, 2026-12-18): the even one's entry draws the pair, the odd one has none.
 // Culling's set and layout.
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"

@@ -39,7 +39,7 @@ void main() {
   const float t = along != 0.0 ? clamp((tread ? k - u : k + 1.0 - u) / along, 0.0, 4.0) : 0.0;
   const bool showTread = kRelief && tread;
   // One expression: computed into a variable first and then selected, the same sum gave other
-  // shadows on lavapipe (Mesa 22.3.6; thinner lit treads; docs/PERFORMANCE.md).
+  // shadows on lavapipe (Mesa 22.3.6; thinner lit treads; docs/perf/journal.md).
   const vec3 coord =
       kRelief ? inShadowCoord + (tread ? inTreadShift : vec3(0.0)) + t * inShadowRay : inShadowCoord;
   const vec3 sunlit = showTread ? inTreadSunlit : inSunlit, shadowed = showTread ? inTreadShadowed : inShadowed;

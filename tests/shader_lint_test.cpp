@@ -5,7 +5,7 @@
 // data, it recompiles the shader with those values as constants at every pipeline bind, with no
 // cache of its own (the disk cache only shortens the compile). Two such branches on the viewer's
 // LOD-colour flag cost 4 ms a frame at 10,000 characters and 250 ms with a cold shader cache
-// (docs/PERFORMANCE.md). Options belong in selects (`mix`), specialization constants or buffer data.
+// (docs/perf/journal.md). Options belong in selects (`mix`), specialization constants or buffer data.
 //
 // The check reads the embedded SPIR-V: a branch condition is flagged when it is computed only
 // from constants and loads of Uniform or PushConstant memory, directly or through local

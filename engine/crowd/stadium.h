@@ -45,7 +45,7 @@ Character buildStadium(const StadiumOptions& options);
 // The same stands as drawn: each run of up to 8 rows one slope through its steps' front edges,
 // whose fragment shader finds the tread or riser each pixel shows (Material::reliefRise; the
 // last row's tread a flat strip), and the pitch. The stepped stands take a fragment for every
-// tread and riser a 4x4 block of pixels touches; the slopes about one (docs/PERFORMANCE.md).
+// tread and riser a 4x4 block of pixels touches; the slopes about one (docs/perf/journal.md).
 // Seats are found on buildStadium's steps: the slope lies in front of the treads.
 Character buildStadiumRelief(const StadiumOptions& options);
 

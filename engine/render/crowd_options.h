@@ -15,9 +15,9 @@
 
 namespace vantage::render {
 
-// Where crowd vertices are skinned. Measured on lavapipe in the same runs (docs/PERFORMANCE.md):
-// compute ("skin once") wins at 1,000 characters, the vertex shader at 10,000 and beyond, where
-// the extra pass costs more than the cheaper draw saves. The vertex shader is the default.
+// Where crowd vertices are skinned. Measured on lavapipe in the same runs, the two are within
+// noise of each other at 1,000, 10,000 and 100,000 characters in the wave scene
+// (docs/perf/journal.md, 2026-12-14). The vertex shader is the default: no extra pass or buffer.
 enum class CrowdSkinning { kVertexShader, kCompute };
 
 struct CrowdRenderOptions {
@@ -40,14 +40,14 @@ struct CrowdRenderOptions {
   bool lineSprites = true;
   // And draw two neighbours (instances 2k, 2k + 1: seats side by side) that are both line
   // sprites side by side on screen as one line around both: a fifth fewer of the sprites' 4x4
-  // blocks at 100,000 characters (docs/PERFORMANCE.md). Where they overlap, the split between
+  // blocks at 100,000 characters (docs/perf/journal.md). Where they overlap, the split between
   // them cuts what reaches across (a far character's hand).
   bool pairSprites = true;
   // Impostors whose frame is smaller on screen than this (pixels: the side of its square) cast no
   // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
   // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
   // thousands) and 0.1-0.6 % of a 100,000-character one (stand glimpsed between far characters),
-  // for about 5 ms less CPU time a 100,000-character frame (docs/PERFORMANCE.md). 0: all cast.
+  // for about 5 ms less CPU time a 100,000-character frame (docs/perf/journal.md). 0: all cast.
   // SceneRenderer takes it from Lighting::shadowPixels (a scene's lights.sun.shadowPixels).
   float shadowPixels = 16.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
@@ -86,7 +86,7 @@ struct CrowdFrameSettings {
   VkOffset2D viewportOffset{0, 0};
   // Write this frame's pass timestamps (passTimes). Not free on lavapipe: each timestamp flushes
   // what was recorded before it, and the one after the draws splits the colour pass in two
-  // (about 1 ms of a 100,000-character frame; docs/PERFORMANCE.md): time a sample of frames.
+  // (about 1 ms of a 100,000-character frame; docs/perf/journal.md): time a sample of frames.
   bool timePasses = false;
 };
 
