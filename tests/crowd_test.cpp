@@ -323,7 +323,7 @@ TEST(ImpostorAtlas, HalvingAveragesBlocksWeightingColourByAlpha) {
 // Far characters: the key pose culling chose for each impostor is the CPU reference's
 // (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
 // character's placement, with the frame's size on screen (what the shadow pass compares with
-// CrowdRenderOptions::shadowPixels): the side of its square, projected, plus a spare pixel.
+// Lighting::shadowPixels): the side of its square, projected, plus a spare pixel.
 TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   const Crowd crowd = randomCrowd(4000, 23);
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);

@@ -144,7 +144,7 @@ TEST_F(SceneRender, ImpostorsSmallerThanShadowPixelsCastNoShadow) {
     float framePixels = 0.0f;  // the impostor's frame on screen (ImpostorQuadGpu.size.z)
     auto render = [&](float shadowPixels, bool shadows) {
       render::SceneRenderOptions o = v.options;
-      o.lighting.shadowPixels = shadowPixels;  // the scene renderer passes it to the crowd's
+      o.lighting.shadowPixels = shadowPixels;  // the crowd reads it with the frame's lighting
       if (!point) o.crowd.pointSpritePixels = 0.0f;
       o.lighting.shadows = shadows;
       render::SceneRenderer renderer(*ctx_, v.crowd, &v.stadium, render::kOffscreenColorFormat,

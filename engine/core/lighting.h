@@ -19,8 +19,11 @@ struct Lighting {
   bool shadows = true;                // the sun's shadow map (crowd scenes)
   std::uint32_t shadowMapSize = 1024;  // texels per side
   float shadowStrength = 0.85f;        // 1: shadowed surfaces get ambient light only
-  // Far characters (impostors) smaller on screen than this many pixels cast no shadow
-  // (render::CrowdRenderOptions::shadowPixels; 0: all cast).
+  // Far characters (impostors) whose frame is smaller on screen than this (pixels: the side of
+  // its square) cast no shadow: theirs falls a pixel or two beside them, mostly hidden by the
+  // row in front. On the wave scene at 1280x720, 16 px changes 61-119 pixels of a
+  // 10,000-character frame (24 px: thousands) and 0.1-0.6 % of a 100,000-character one, for
+  // about 5 ms less CPU time a 100,000-character frame (docs/perf/journal.md). 0: all cast.
   float shadowPixels = 16.0f;
 };
 

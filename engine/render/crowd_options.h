@@ -43,13 +43,6 @@ struct CrowdRenderOptions {
   // blocks at 100,000 characters (docs/perf/journal.md). Where they overlap, the split between
   // them cuts what reaches across (a far character's hand).
   bool pairSprites = true;
-  // Impostors whose frame is smaller on screen than this (pixels: the side of its square) cast no
-  // shadow: theirs falls a pixel or two beside them, mostly hidden by the row in front. On the
-  // wave scene at 1280x720, 16 px changes 61-119 pixels of a 10,000-character frame (24 px:
-  // thousands) and 0.1-0.6 % of a 100,000-character one (stand glimpsed between far characters),
-  // for about 5 ms less CPU time a 100,000-character frame (docs/perf/journal.md). 0: all cast.
-  // SceneRenderer takes it from Lighting::shadowPixels (a scene's lights.sun.shadowPixels).
-  float shadowPixels = 16.0f;
   // The sun's shadow map for each frame in flight (render/scene_renderer.h: one map for all), in
   // DEPTH_STENCIL_READ_ONLY_OPTIMAL when the colour pass samples it, with a depth-comparison
   // sampler. Empty: no shadows (nothing sampled, recordShadow unavailable).
@@ -72,11 +65,10 @@ struct CrowdShadow {
   glm::vec2 mapSize{1.0f};   // the shadow map's width and height (pixels)
 };
 
-struct CrowdFrameSettings {
+// What a host or viewer chooses for a frame of the crowd (a scene's frame settings are these
+// and more: render/scene_renderer.h).
+struct CrowdViewSettings {
   bool cull = true;  // off: every instance is visible (tests of the evaluation passes)
-  LodThresholds lod;
-  Lighting lighting;
-  CrowdShadow shadow;  // used when the renderer was given shadow maps
   // The viewer's controls: every archetype's r and weighting mode (barycentric only where the
   // view space has a hull), and colouring by LOD.
   std::optional<StencilOptions> stencil;
@@ -88,6 +80,16 @@ struct CrowdFrameSettings {
   // what was recorded before it, and the one after the draws splits the colour pass in two
   // (about 1 ms of a 100,000-character frame; docs/perf/journal.md): time a sample of frames.
   bool timePasses = false;
+};
+
+// A frame of the crowd: the choices above, and what the scene gives (SceneRenderer fills these
+// from its scene).
+struct CrowdFrameSettings : CrowdViewSettings {
+  LodThresholds lod;
+  // The sun and sky; with shadow maps, impostors smaller on screen than
+  // lighting.shadowPixels cast no shadow (core/lighting.h).
+  Lighting lighting;
+  CrowdShadow shadow;  // used when the renderer was given shadow maps
 };
 
 // Which of the crowd's draws a pass records (all by default).

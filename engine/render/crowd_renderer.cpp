@@ -88,6 +88,7 @@ CrowdRenderer::CrowdRenderer(gpu::Context& ctx, const Crowd& crowd, VkFormat col
     timestampPeriodNs_ = ctx.limits().timestampPeriod;
   }
   timePasses_.assign(framesInFlight, false);
+  casterPixels_.assign(framesInFlight, INFINITY);
   timestampsWritten_.assign(framesInFlight, false);
   timestampsOpen_.assign(framesInFlight, false);
 }
@@ -110,6 +111,8 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
                          float(settings.viewportOffset.y));
   const VkExtent2D atlas = r.atlas ? r.atlas->image.extent() : VkExtent2D{1, 1};
   timePasses_[slot] = settings.timePasses;
+  // Without shadow maps no point sprite is listed as a caster.
+  casterPixels_[slot] = shadows() ? settings.lighting.shadowPixels : INFINITY;
   f.sprites = glm::uvec4(r.sprites.lineClasses, r.sprites.pairs ? 1u : 0u, atlas.width, atlas.height);
   f.wave = glm::vec4(waveAzimuth(crowd_, camera.lookAt), 0.0f, 0.0f, 0.0f);
   f.lodPixels = glm::vec4(settings.lod.pixels[0], settings.lod.pixels[1], kLodHysteresis, r.sprites.pointPixels);
@@ -132,7 +135,7 @@ void CrowdRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
     gpu::CrowdFrameGpu light = f;
     light.viewProj = sh.viewProj;
     light.viewport = glm::vec4(sh.mapSize, 0.0f, 0.0f);
-    light.shadow.w = options_.shadowPixels;
+    light.shadow.w = l.shadowPixels;
     light.cameraPosition = glm::vec4(sh.eye, camera.time);
     std::memcpy(r.shadowFrames[slot].mapped(), &light, sizeof light);
   }
@@ -182,9 +185,7 @@ void CrowdRenderer::beginFrame(VkCommandBuffer cb, std::uint32_t slot) {
 void CrowdRenderer::recordCompute(VkCommandBuffer cb, std::uint32_t slot) {
   const CrowdResources& r = resources_;
   const bool sprites = r.sprites.pointPixels > 0.0f;
-  // Without shadow maps no point sprite is listed as a caster.
-  const gpu::CrowdCullPush push{std::max(r.instanceCount, 1u), r.skinnedCapacity,
-                                shadows() ? options_.shadowPixels : INFINITY, 0};
+  const gpu::CrowdCullPush push{std::max(r.instanceCount, 1u), r.skinnedCapacity, casterPixels_[slot], 0};
   beginFrame(cb, slot);
 
   compute_.cull(cb, slot, push);

@@ -116,6 +116,7 @@ class CrowdRenderer {
   CrowdDraw draw_;
   gpu::UniqueQueryPool timestamps_;      // 5 per frame slot
   std::vector<bool> timePasses_;         // the slot's frame is timed (update's settings)
+  std::vector<float> casterPixels_;      // the slot's smallest impostor casting a shadow (pixels)
   std::vector<bool> timestampsWritten_;  // the slot's last frame wrote all five
   std::vector<bool> timestampsOpen_;     // reset by recordCompute, awaiting recordDraw's stamp
   double timestampPeriodNs_ = 0.0;

@@ -55,7 +55,6 @@ SceneRenderer::SceneRenderer(gpu::Context& ctx, const Crowd& crowd, const Charac
     co.shadowMaps = views;
     co.shadowSampler = shadowSampler_.get();
     co.shadowPassImage = shadowPassImage_.view();
-    co.shadowPixels = l.shadowPixels;
   }
   crowd_ = std::make_unique<CrowdRenderer>(ctx, crowd, colorFormat, depthFormat, framesInFlight, co);
   environment_ = std::make_unique<EnvironmentRenderer>(ctx, scenery, colorFormat, depthFormat, views,
@@ -122,14 +121,11 @@ void SceneRenderer::update(std::uint32_t slot, const GlobalCamera& camera, VkExt
   shadowPass_[slot] = !(drawShadows_[slot] && shadowMapDrawn_);
   shadowMapDrawn_ = drawShadows_[slot] && shadowPass_[slot];
   CrowdFrameSettings settings;
+  static_cast<CrowdViewSettings&>(settings) = frame;  // the crowd's part of the frame's settings
   settings.lod = options_.lod;
   settings.lighting = options_.lighting;
   settings.shadow = shadow_;
   if (!drawShadows_[slot]) settings.shadow.strength = 0.0f;
-  settings.stencil = frame.stencil;
-  settings.lodColors = frame.lodColors;
-  settings.viewportOffset = frame.viewportOffset;
-  settings.timePasses = frame.timePasses;
   crowd_->update(slot, camera, viewport, settings);
 
   const Lighting& l = options_.lighting;

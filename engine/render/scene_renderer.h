@@ -30,8 +30,7 @@ namespace vantage::render {
 
 struct SceneRenderOptions {
   Lighting lighting;
-  // Its shadowMaps, shadowSampler, shadowPassImage and shadowPixels are the scene's own (the last
-  // from lighting.shadowPixels).
+  // Its shadowMaps, shadowSampler and shadowPassImage are the scene renderer's own.
   CrowdRenderOptions crowd;
   LodThresholds lod;
 };
@@ -44,19 +43,13 @@ struct SceneLayers {
   CrowdParts crowd, shadowCasters;
 };
 
-// Per-frame choices of an interactive viewer (render/crowd_renderer.h CrowdFrameSettings).
-struct SceneFrameSettings {
-  std::optional<StencilOptions> stencil;  // every archetype's r and weighting mode
-  bool lodColors = false;
+// Per-frame choices of a host or an interactive viewer: the crowd's (CrowdViewSettings; its
+// viewportOffset places the sky's bands too, and must lie inside the render area: the sky is
+// cleared, and vkCmdClearAttachments rects may not leave it) and the scene's.
+struct SceneFrameSettings : CrowdViewSettings {
   bool shadows = true;  // false: the shadow map is cleared, not drawn (when built with shadows)
   bool cullScenery = true;  // false: every chunk of the scenery is drawn, in view or not
   SceneLayers layers;
-  // Where the colour pass's viewport starts in the host's framebuffer (its size is update's
-  // `viewport`): the sky's bands and the far characters' line sprites are placed by it. The
-  // viewport must lie inside the render area (the sky is cleared: vkCmdClearAttachments rects
-  // may not leave it).
-  VkOffset2D viewportOffset{0, 0};
-  bool timePasses = false;  // the crowd's pass timestamps (CrowdFrameSettings::timePasses)
 };
 
 class SceneRenderer {
