@@ -4,7 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "vantage/gpu_types.h"
 
-layout(std430, set = 0, binding = 0) readonly buffer Skinned { SkinnedVertex skinned[]; };
+layout(std430, set = 0, binding = 0) readonly buffer Skinned { SkinnedVertexGpu skinned[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Uvs { vec2 uvs[]; };
 layout(std140, set = 0, binding = 2) uniform Frame { FrameUniforms frame; };
 
@@ -15,7 +15,7 @@ layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 
 void main() {
-  const SkinnedVertex v = skinned[gl_VertexIndex];
+  const SkinnedVertexGpu v = skinned[gl_VertexIndex];
   const vec4 world = push.model * v.position;
   outWorldPos = world.xyz;
   // Placement is rotation, translation and uniform scale: mat3(model) keeps normals correct.

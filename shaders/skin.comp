@@ -11,7 +11,7 @@ layout(std430, set = 0, binding = 1) readonly buffer Palette { mat4 palette[]; }
 layout(std430, set = 0, binding = 2) readonly buffer Primitives { SkinPrimitive primitives[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Deltas { MorphDeltaGpu morphDeltas[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Weights { float morphWeights[]; };
-layout(std430, set = 0, binding = 5) writeonly buffer OutVertices { SkinnedVertex outVertices[]; };
+layout(std430, set = 0, binding = 5) writeonly buffer OutVertices { SkinnedVertexGpu outVertices[]; };
 
 layout(push_constant) uniform Push { SkinPush push; };
 

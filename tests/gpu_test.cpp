@@ -63,7 +63,7 @@ TEST_P(GpuSkinning, MatchesCpuReferenceAtSeveralClipTimes) {
       p.pose.morphWeights[k] = 0.5f + 0.5f * std::sin(float(k) + 7.0f * fraction);
     renderer.update(0, p.palette, p.pose.morphWeights, gpu::FrameUniforms{});
     ctx_->submitAndWait([&](VkCommandBuffer cb) { renderer.recordSkin(cb, 0); });
-    const std::vector<gpu::SkinnedVertex> gpuVerts = renderer.readSkinned(0);
+    const std::vector<gpu::SkinnedVertexGpu> gpuVerts = renderer.readSkinned(0);
     std::vector<SkinnedVertex> cpuVerts(c->vertices.size());
     skinVertices(*c, p.pose, p.palette, cpuVerts);
     ASSERT_EQ(gpuVerts.size(), cpuVerts.size());

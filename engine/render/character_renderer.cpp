@@ -149,7 +149,7 @@ void CharacterRenderer::createSlots(std::uint32_t framesInFlight) {
     std::memset(s.morphWeights.mapped(), 0, s.morphWeights.size());
     s.frame = Buffer(ctx_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                      MemoryDomain::kUpload);
-    s.skinned = Buffer(ctx_, std::max<VkDeviceSize>(vertexCount_, 1) * sizeof(gpu::SkinnedVertex),
+    s.skinned = Buffer(ctx_, std::max<VkDeviceSize>(vertexCount_, 1) * sizeof(gpu::SkinnedVertexGpu),
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                        MemoryDomain::kDevice);
 
@@ -223,7 +223,7 @@ void CharacterRenderer::recordDraw(VkCommandBuffer cb, std::uint32_t slot,
   }
 }
 
-std::vector<gpu::SkinnedVertex> CharacterRenderer::readSkinned(std::uint32_t slot) {
+std::vector<gpu::SkinnedVertexGpu> CharacterRenderer::readSkinned(std::uint32_t slot) {
   Slot& s = slots_[slot];
   Buffer readback(ctx_, s.skinned.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                   MemoryDomain::kReadback);
@@ -238,8 +238,8 @@ std::vector<gpu::SkinnedVertex> CharacterRenderer::readSkinned(std::uint32_t slo
                        VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
   });
   readback.invalidate();
-  std::vector<gpu::SkinnedVertex> out(vertexCount_);
-  std::memcpy(out.data(), readback.mapped(), out.size() * sizeof(gpu::SkinnedVertex));
+  std::vector<gpu::SkinnedVertexGpu> out(vertexCount_);
+  std::memcpy(out.data(), readback.mapped(), out.size() * sizeof(gpu::SkinnedVertexGpu));
   return out;
 }
 

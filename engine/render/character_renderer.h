@@ -46,7 +46,7 @@ class CharacterRenderer {
   void recordDraw(VkCommandBuffer cb, std::uint32_t slot, const glm::mat4& placement);
 
   // Reads back slot `slot`'s skinned vertices (submits a copy and waits; tests and tools only).
-  std::vector<gpu::SkinnedVertex> readSkinned(std::uint32_t slot);
+  std::vector<gpu::SkinnedVertexGpu> readSkinned(std::uint32_t slot);
 
  private:
   struct Slot {

@@ -43,11 +43,11 @@ VANTAGE_CHECK_LAYOUT(SkinVertex, 64);
 VANTAGE_CHECK_OFFSET(SkinVertex, joints, 48);
 
 // One skinned vertex, output of skin.comp, pulled by mesh.vert.
-struct SkinnedVertex {
+struct SkinnedVertexGpu {
   vec4 position;  // xyz model space, w = 1
   vec4 normal;    // xyz model space (normalised), w = 0
 };
-VANTAGE_CHECK_LAYOUT(SkinnedVertex, 32);
+VANTAGE_CHECK_LAYOUT(SkinnedVertexGpu, 32);
 
 // Per-primitive morph data for skin.comp: deltas of target k for local vertex v live at
 // morphDeltas[firstDelta + k * vertexCount + v]; weights at morphWeights[weightOffset + k].
