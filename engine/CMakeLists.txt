@@ -12,6 +12,7 @@ vantage_add_library(viewspace SOURCES viewspace/view_space.cpp viewspace/hull.cp
                     DEPENDS vantage_anim PRIVATE_DEPENDS Qhull::qhull_r)
 vantage_add_library(crowd SOURCES crowd/crowd.cpp crowd/reference.cpp crowd/scenes.cpp
                     crowd/stadium.cpp crowd/placement.cpp crowd/picking.cpp crowd/shadow_receivers.cpp
+                    crowd/far_poses.cpp
                     DEPENDS vantage_viewspace PRIVATE_DEPENDS embree)
 vantage_add_library(io SOURCES io/json_read.cpp io/viewspace_json.cpp io/scene_json.cpp
                     DEPENDS vantage_viewspace vantage_crowd nlohmann_json::nlohmann_json)

@@ -41,6 +41,9 @@ layout(set = 0, binding = 24) uniform usamplerBuffer visibleTexels;
 layout(set = 0, binding = 25) uniform usamplerBuffer bucketInfoTexels;
 layout(set = 0, binding = 26) uniform usamplerBuffer impostorTexels;
 layout(set = 0, binding = 27) uniform samplerBuffer tileTexels;  // ImpostorTileGpu
+// Per archetype with wave poses, its far-pose table (ImpostorArchetypeGpu.rows.z): the row a far
+// character shows at each step of its wave path.
+layout(set = 0, binding = 35) uniform usamplerBuffer farPoseTexels;
 // The sprites as this frame's camera sees them, for crowd_pair.comp and the line sprites.
 layout(std430, set = 0, binding = 33) writeonly buffer FarSprites { FarSpriteGpu sprites[]; };
 vec4 instanceTexel(uint index, int texel) { return texelFetch(instanceTexels, int(index) * VANTAGE_INSTANCE_TEXELS + texel); }
@@ -93,7 +96,8 @@ void main() {
 
   const uint lod = chooseLod(projectedRadius(bound.xyz, bound.w), state.z != 0u ? state.x : 0u, arch.stencil.z);
   uint pathSample;
-  LocalCamera cam = mapCamera(index, info.y, arch, pathSample);
+  float pathParam;
+  LocalCamera cam = mapCamera(index, info.y, arch, pathSample, pathParam);
   states[index].lookAtTime = vec4(cam.lookAt, cam.time);
   states[index].directionDistance = vec4(cam.direction, cam.distance);
   states[index].info = uvec4(lod, slot, 1u, 0u);
@@ -101,15 +105,20 @@ void main() {
   const bool impostor = lod == frame.options.x;
   bool sprite = false;  // an impostor drawn as a sprite (a point or a line)
   float pixels = 0.0;  // an impostor's frame on screen (ImpostorQuadGpu.size.z)
-  if (impostor) {  // a far character shows one key pose: no weights, no blend (header only)
-    // Along the wave's path one pose usually holds from sample to sample (tabulated with them):
-    // then no key view is searched.
+  if (impostor) {  // a far character shows one atlas row: no weights, no blend (header only)
+    // On the wave, with wave poses, the row of its own blended pose (the table's entry for its
+    // path parameter); else its nearest key pose, which along the wave's path usually holds from
+    // sample to sample (tabulated with them). Either way known: no key view is searched.
+    const uvec4 rows = texelFetch(impostorTexels, int(info.x));
+    const bool wavePose = info.y == VANTAGE_MAPPING_WAVE && rows.w != 0u;
+    const uint step = uint(pathParam * float(VANTAGE_FAR_POSE_STEPS - 1u) + 0.5);
+    const uint tabled = texelFetch(farPoseTexels, int(rows.z + step)).x;
     const uvec2 known = texelFetch(waveTexelsUint, int(pathSample) * 3 + 2).xy;  // farPose
-    const uint searched = nearestKeyPose(arch, cam, known.y != 0u ? 0u : arch.counts.x);
-    const uint pose = known.y != 0u ? known.x : searched;
+    const uint searched = nearestKeyPose(arch, cam, wavePose || known.y != 0u ? 0u : arch.counts.x);
+    const uint pose = wavePose ? tabled : known.y != 0u ? known.x : searched;
     stencils[slot].header = uvec4(0u, index, pose, 0u);
     // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
-    const uint row = texelFetch(impostorTexels, int(info.x)).x + pose;  // rows.x
+    const uint row = rows.x + pose;
     const ImpostorRowGpu tile = ImpostorRowGpu(texelFetch(rowTexels, int(row) * 2),
                                                texelFetch(rowTexels, int(row) * 2 + 1));
     const float scale = instanceTexel(index, 8).x;

@@ -80,6 +80,7 @@ set_tests_properties(reflect.wrong_slot_type PROPERTIES
 vantage_add_test(vantage_descriptor_tests SOURCES descriptors_test.cpp DEPENDS vantage_shaders LABELS cpu)
 vantage_add_test(vantage_crowd_tables_tests SOURCES crowd_tables_test.cpp DEPENDS vantage_render vantage_io
                  LABELS cpu)
+vantage_add_test(vantage_far_pose_tests SOURCES far_poses_test.cpp DEPENDS vantage_render vantage_io LABELS cpu)
 vantage_add_test(vantage_gpu_tests SOURCES gpu_test.cpp DEPENDS vantage_render LABELS gpu)
 vantage_add_test(vantage_crowd_tests SOURCES crowd_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)
 vantage_add_test(vantage_wave_tests SOURCES wave_test.cpp DEPENDS vantage_render vantage_io LABELS gpu)

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "crowd/far_poses.h"
 #include "crowd/reference.h"
 #include "gpu/commands.h"
 #include "crowd_frame.h"
@@ -320,10 +321,12 @@ TEST(ImpostorAtlas, HalvingAveragesBlocksWeightingColourByAlpha) {
   EXPECT_EQ(std::vector<int>(half.begin(), half.begin() + 4), (std::vector<int>{191, 0, 64, 85}));
   EXPECT_EQ(std::vector<int>(half.begin() + 4, half.end()), (std::vector<int>{0, 0, 0, 0}));
 }
-// Far characters: the key pose culling chose for each impostor is the CPU reference's
-// (viewspace/stencil.h nearestKeyPose), and its quad is that pose's atlas frame placed by the
-// character's placement, with the frame's size on screen (what the shadow pass compares with
-// Lighting::shadowPixels): the side of its square, projected, plus a spare pixel.
+// Far characters: the pose the map pass chose for each impostor is, on the wave, within the
+// atlas's bound of the CPU reference's blended pose for its local camera (the wave poses:
+// render/impostor_atlas.h), elsewhere the CPU reference's nearest key pose (viewspace/stencil.h
+// nearestKeyPose); its quad is that row's frame placed by the character's placement, with the
+// frame's size on screen (what the shadow pass compares with Lighting::shadowPixels): the side
+// of its square, projected, plus a spare pixel.
 TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   const Crowd crowd = randomCrowd(4000, 23);
   render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
@@ -332,8 +335,11 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
   render::CrowdFrameSettings settings;
   settings.cull = false;  // every character evaluated; at 160x120 nearly all are impostors
   std::mt19937 rng(9);
-  std::uint32_t impostors = 0, poseMismatches = 0;
+  std::uint32_t impostors = 0, onTheWave = 0, poseMismatches = 0;
   float worstCenter = 0.0f, worstHeading = 0.0f, worstSize = 0.0f, worstPixels = 0.0f;
+  PoseDistance worstWavePose;
+  std::vector<Evaluation> evals(crowd.archetypes.size());
+  for (std::size_t a = 0; a < evals.size(); ++a) prepareEvaluation(*crowd.archetypes[a].character, evals[a]);
   for (int f = 0; f < 3; ++f) {
     const GlobalCamera cam = randomCamera(rng, 2.0f);
     const auto rb = frame(renderer, cam, settings);
@@ -348,8 +354,21 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
       const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance), st.directionDistance.w,
                              st.lookAtTime.w};
       const std::uint32_t pose = rb.stencils[slot].header.z;
-      poseMismatches += pose != nearestKeyPose(*crowd.archetypes[in.archetype].viewSpace, local);
       const std::uint32_t row = atlas.archetypes[in.archetype].rows.x + pose;
+      const Archetype& arch = crowd.archetypes[in.archetype];
+      if (in.mapping == MappingKind::kWave && atlas.archetypes[in.archetype].rows.w != 0) {
+        ++onTheWave;
+        evaluate(*arch.character, *arch.viewSpace, local, arch.stencil, evals[in.archetype]);
+        // Within what the atlas states it met for the archetype (with this many archetypes the
+        // rows left for wave poses are few), and the float difference of the GPU's path
+        // parameter (an entry's neighbour).
+        const PoseDistance d = poseDistance(atlas.poses[row], evals[in.archetype].pose);
+        const PoseDistance stated = atlas.farPoseWorst[in.archetype];
+        worstWavePose = {std::max(worstWavePose.radians, d.radians - 1.1f * stated.radians),
+                         std::max(worstWavePose.metres, d.metres - 1.1f * stated.metres)};
+      } else {
+        poseMismatches += pose != nearestKeyPose(*arch.viewSpace, local);
+      }
       const gpu::ImpostorQuadGpu& q = rb.impostorQuads[slot];
       EXPECT_EQ(q.tile.x, row);
       const gpu::ImpostorRowGpu& tile = atlas.rows[row];
@@ -372,7 +391,11 @@ TEST_F(GpuCrowd, ImpostorsShowTheCpuReferencePoseInTheirPlacedFrame) {
     }
   }
   EXPECT_GT(impostors, 6000u);
+  EXPECT_GT(onTheWave, impostors / 4);
+  EXPECT_LT(onTheWave, impostors);
   EXPECT_LE(poseMismatches, impostors / 1000) << poseMismatches << " of " << impostors;  // near-ties only
+  EXPECT_LE(worstWavePose.radians, 1e-3f);
+  EXPECT_LE(worstWavePose.metres, 1e-4f);
   EXPECT_LT(worstCenter, 1e-3f);
   EXPECT_LT(worstHeading, 1e-4f);
   EXPECT_LT(worstSize, 1e-5f);

@@ -32,6 +32,7 @@ TEST(SceneFile, MexicanWaveLoads) {
   EXPECT_TRUE(scene->lighting.shadows);
   EXPECT_EQ(scene->lighting.shadowMapSize, 1024u);
   EXPECT_EQ(scene->lighting.shadowPixels, 16.0f);  // the default
+  EXPECT_EQ(scene->farPose, FarPose::kWavePoses);    // the default
   EXPECT_NEAR(glm::length(scene->lighting.direction), 1.0f, 1e-5f);
   EXPECT_LT(scene->lighting.direction.y, 0.0f);
   // Placed by ray casts on the stands: every character stands on a tread (height a multiple of
@@ -136,7 +137,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"LodPixelsNegative", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [90, -1]",
                  "render.lodPixels[1]: must be in [0, 100000] pixels"},
         BadScene{"LodPixelsNotAPair", "\"lodPixels\": [\n      90,\n      40\n    ]", "\"lodPixels\": [90]",
-                 "render.lodPixels: expected [full mesh, simplified mesh]"}),
+                 "render.lodPixels: expected [full mesh, simplified mesh]"},
+        BadScene{"UnknownFarPose", "\"lodPixels\": [\n      90,\n      40\n    ]",
+                 "\"lodPixels\": [90, 40], \"farPose\": \"nearest\"",
+                 "render.farPose: expected \"wave-poses\" or \"key-pose\", got 'nearest'"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(SceneFile, MixTakesArchetypesInProportion) {

@@ -6,13 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include "crowd/far_poses.h"
 #include "crowd/reference.h"
 #include "crowd_frame.h"
 #include "gpu_fixture.h"
 #include "io/scene_json.h"
 #include "render/crowd_instruments.h"
 #include "render/crowd_renderer.h"
+#include "render/impostor_atlas.h"
 #include "render/target.h"
+#include "viewspace/evaluator.h"
 
 namespace vantage {
 namespace {
@@ -76,6 +79,97 @@ TEST_F(WaveScene, CrestFollowsTheLookAtAndCulledCharactersKeepTheirCamera) {
     ++kept;
   }
   EXPECT_GT(kept, 10u);
+}
+
+}  // namespace
+}  // namespace vantage
+
+namespace vantage {
+namespace {
+
+// What the far level drew over consecutive frames of the demo path, against the CPU reference's
+// blended pose of each far character's local camera (viewspace/evaluator.h).
+struct FarPoseTrack {
+  std::uint32_t samples = 0;     // (far character, frame) pairs compared with the reference
+  PoseDistance worstError;       // drawn pose against the reference, beyond the atlas's stated bound
+  std::uint32_t steps = 0;       // (far character, consecutive frames) pairs
+  std::uint32_t snaps = 0;       // of those, where the drawn pose moved more than the far level allows
+  float worstSnap = 0.0f;        // radians beyond what it allows
+};
+
+FarPoseTrack trackFarPoses(gpu::Context& ctx, const Scene& scene, FarPose farPose) {
+  const Crowd& crowd = scene.crowd;
+  render::CrowdRenderOptions options;
+  options.farPose = farPose;
+  render::CrowdRenderer renderer(ctx, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1, options);
+  const render::ImpostorAtlas& atlas = *renderer.impostorAtlas();
+  render::OffscreenTarget target(ctx, {320, 180});
+  render::CrowdFrameSettings settings;
+  settings.lod = scene.lod;
+  std::vector<Evaluation> evals(crowd.archetypes.size());
+  for (std::size_t a = 0; a < evals.size(); ++a) prepareEvaluation(*crowd.archetypes[a].character, evals[a]);
+  // Per instance: the pose drawn and the reference's, the frame before (far characters only).
+  std::vector<const Pose*> drawnBefore(crowd.instances.size(), nullptr);
+  std::vector<Pose> exactBefore(crowd.instances.size());
+  FarPoseTrack track;
+  for (const float start : {0.0f, 5.0f, 10.0f}) {  // three stretches of the path
+    std::fill(drawnBefore.begin(), drawnBefore.end(), nullptr);
+    for (int f = 0; f < 8; ++f) {
+      const render::CrowdReadback rb =
+          test::renderCrowdFrame(ctx, renderer, target, scene.camera(start + float(f) / 30.0f), settings);
+      std::vector<const Pose*> drawnNow(crowd.instances.size(), nullptr);
+      for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+        if (rb.slots[slot].info.y % VANTAGE_MAX_LODS != render::kFarLod) continue;
+        const std::uint32_t index = rb.stencils[slot].header.y;
+        const Instance& in = crowd.instances[index];
+        if (in.mapping != MappingKind::kWave) continue;
+        const Archetype& arch = crowd.archetypes[in.archetype];
+        const gpu::InstanceStateGpu& st = rb.states[index];
+        const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance), st.directionDistance.w,
+                               st.lookAtTime.w};
+        evaluate(*arch.character, *arch.viewSpace, local, arch.stencil, evals[in.archetype]);
+        const Pose& exact = evals[in.archetype].pose;
+        const Pose* drawn = &atlas.poses[atlas.archetypes[in.archetype].rows.x + rb.stencils[slot].header.z];
+        const PoseDistance stated = atlas.farPoseWorst[in.archetype];
+        const PoseDistance error = poseDistance(*drawn, exact);
+        ++track.samples;
+        track.worstError.radians = std::max(track.worstError.radians, error.radians - 1.1f * stated.radians);
+        track.worstError.metres = std::max(track.worstError.metres, error.metres - 1.1f * stated.metres);
+        // No snapping: from one frame to the next the drawn pose moves no more than the pose it
+        // stands for did, plus twice the far level's stated error (none stated: key poses only).
+        if (drawnBefore[index]) {
+          ++track.steps;
+          const float moved = poseDistance(*drawnBefore[index], *drawn).radians;
+          const float allowed = poseDistance(exactBefore[index], exact).radians + 2.2f * stated.radians + 1e-3f;
+          if (moved > allowed) {
+            ++track.snaps;
+            track.worstSnap = std::max(track.worstSnap, moved - allowed);
+          }
+        }
+        drawnNow[index] = drawn;
+        exactBefore[index] = exact;
+      }
+      drawnBefore = drawnNow;
+    }
+  }
+  return track;
+}
+
+// The far level shows each far character its own blended pose, within the atlas's stated
+// bound, and never snaps from frame to frame; the nearest-key-pose far level does.
+TEST_F(WaveScene, FarCharactersShowTheirOwnPoseAndNeverSnap) {
+  const Scene scene = test::loadWaveScene(4000);
+  const FarPoseTrack wave = trackFarPoses(*ctx_, scene, FarPose::kWavePoses);
+  std::printf("wave poses: %u far samples, %u steps, %u snaps\n", wave.samples, wave.steps, wave.snaps);
+  EXPECT_GE(wave.samples, 200u);
+  EXPECT_GE(wave.steps, 200u);
+  EXPECT_LE(wave.worstError.radians, 1e-3f);
+  EXPECT_LE(wave.worstError.metres, 1e-4f);
+  EXPECT_EQ(wave.snaps, 0u) << "worst " << wave.worstSnap << " rad beyond the bound";
+  const FarPoseTrack keys = trackFarPoses(*ctx_, scene, FarPose::kKeyPose);
+  std::printf("key poses: %u far samples, %u steps, %u snaps (worst %.2f rad beyond)\n", keys.samples, keys.steps,
+              keys.snaps, keys.worstSnap);
+  EXPECT_GT(keys.snaps, 0u) << "the check cannot tell the key-pose far level's snapping";
 }
 
 }  // namespace

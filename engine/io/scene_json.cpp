@@ -215,7 +215,7 @@ Status parseRender(const Json& doc, Scene& scene) {
   if (!doc.contains("render")) return Ok{};
   const Json& r = doc["render"];
   VANTAGE_RETURN_IF_ERROR(json::requireObject(r, "render"));
-  VANTAGE_RETURN_IF_ERROR(json::checkKeys(r, "render", {"size", "frames", "fps", "lodPixels"}));
+  VANTAGE_RETURN_IF_ERROR(json::checkKeys(r, "render", {"size", "frames", "fps", "lodPixels", "farPose"}));
   if (r.contains("size")) {
     const Json& s = r["size"];
     if (!s.is_array() || s.size() != 2) return Error{"render.size: expected [width, height]"};
@@ -246,6 +246,12 @@ Status parseRender(const Json& doc, Scene& scene) {
     }
     if (scene.lod.pixels[0] < scene.lod.pixels[1])
       return Error{"render.lodPixels: the full mesh's threshold must be >= the simplified mesh's"};
+  }
+  if (r.contains("farPose")) {
+    VANTAGE_TRY(name, json::toString(r["farPose"], "render.farPose"));
+    if (*name == "wave-poses") scene.farPose = FarPose::kWavePoses;
+    else if (*name == "key-pose") scene.farPose = FarPose::kKeyPose;
+    else return Error{"render.farPose: expected \"wave-poses\" or \"key-pose\", got " + quoteText(*name)};
   }
   return Ok{};
 }

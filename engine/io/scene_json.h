@@ -11,6 +11,7 @@
 #include "core/lighting.h"
 #include "core/result.h"
 #include "crowd/crowd.h"
+#include "crowd/far_poses.h"
 #include "crowd/reference.h"
 #include "crowd/scenes.h"
 #include "crowd/stadium.h"
@@ -33,6 +34,7 @@ struct Scene {
   std::uint32_t width = 1280, height = 720, frames = 240;
   float fps = 30.0f;
   LodThresholds lod;            // "render.lodPixels"
+  FarPose farPose = FarPose::kWavePoses;  // "render.farPose"
   Lighting lighting;            // "lights"
 
   // The global camera at runtime t.

@@ -53,7 +53,7 @@ CrowdCompute::CrowdCompute(gpu::Context& ctx, const CrowdResources& r, bool comp
         .texels(cull::instanceTexels, t.instances.get()).texels(cull::instanceTexelsUint, t.instancesUint.get())
         .texels(cull::bucketInfoTexels, t.bucketInfoUint.get())
         .texels(cull::rowTexels, t.impostorRows.get()).texels(cull::impostorTexels, t.impostorsUint.get())
-        .texels(cull::tileTexels, t.tiles.get())
+        .texels(cull::tileTexels, t.tiles.get()).texels(cull::farPoseTexels, t.farPoseRows.get())
         // Per-instance state, kept across frames: written as storage, read as texels too.
         .storage(cull::States, r.states).texels(cull::stateTexelsUint, t.statesUint.get())
         // Culling's output.

@@ -11,6 +11,7 @@
 
 #include "core/lighting.h"
 #include "crowd/crowd.h"
+#include "crowd/far_poses.h"
 #include "crowd/reference.h"
 
 namespace vantage::render {
@@ -20,6 +21,7 @@ namespace vantage::render {
 // (docs/perf/journal.md, 2026-12-14). The vertex shader is the default: no extra pass or buffer.
 enum class CrowdSkinning { kVertexShader, kCompute };
 
+
 struct CrowdRenderOptions {
   CrowdSkinning skinning = CrowdSkinning::kVertexShader;
   // Compute skinning's output, in vertices (32 bytes each); 0 = instances * 48, within
@@ -28,6 +30,7 @@ struct CrowdRenderOptions {
   // Draw the far level (LOD 2) as camera-facing impostors from a pose atlas rendered at start-up
   // (render/impostor_atlas.h): 2 triangles per character instead of a mesh.
   bool impostors = true;
+  FarPose farPose = FarPose::kWavePoses;  // the far level's pose (crowd/far_poses.h)
   // Impostors at most this many pixels tall whose square lies wholly in view are drawn as one
   // point sprite each (one vertex instead of a quad's four and two triangles: on lavapipe quads
   // only cost a third more at 100,000 characters; up to 40 px rather than 24, 13 % less at 10,000).

@@ -62,7 +62,8 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
                    " texels of " + what + " in one texel buffer; " + ctx.info().name + " allows " +
                    std::to_string(ctx.limits().maxTexelBufferElements) + ": use fewer characters"};
-  if (options.impostors && poses * 64 > ctx.limits().maxImageDimension2D)
+  // The key poses' rows must fit; the wave poses take what they leave (ImpostorAtlasOptions).
+  if (options.impostors && poses * ImpostorAtlasOptions{}.tileSize > ctx.limits().maxImageDimension2D)
     return Error{std::to_string(poses) + " key poses in all: the impostor atlas would exceed " +
                  std::to_string(ctx.limits().maxImageDimension2D) + " pixels"};
   return Ok{};

@@ -78,12 +78,16 @@ CrowdResources::CrowdResources(gpu::Context& ctx, const Crowd& crowd, const Crow
   bucketInfo = upload(t.bucketInfo, kStorage | kTexels);
 
   if (options.impostors) {
-    atlas = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx, crowd));
+    ImpostorAtlasOptions atlasOptions;
+    atlasOptions.wavePoses = options.farPose == FarPose::kWavePoses;
+    atlasOptions.maxRows = ctx.limits().maxImageDimension2D / atlasOptions.tileSize;
+    atlas = std::make_unique<ImpostorAtlas>(buildImpostorAtlas(ctx, crowd, atlasOptions));
     bytes_ += std::uint64_t(atlas->image.extent().width) * atlas->image.extent().height * 4;
     sprites = farSpriteLimits(ctx, options);
     impostorInfo = upload(atlas->archetypes, kTexels);
     impostorRows = upload(atlas->rows, kTexels);
     impostorTiles = upload(atlas->tiles, kTexels);
+    farPoseRows = upload(atlas->farPoseRows.empty() ? std::vector<std::uint32_t>{0} : atlas->farPoseRows, kTexels);
     // Nearest texels of the level for the impostor's size (ImpostorAtlas), never larger than its
     // pixels; a filtered fetch costs lavapipe four (measured: a tenth of a 10,000-character frame).
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -101,6 +105,7 @@ CrowdResources::CrowdResources(gpu::Context& ctx, const Crowd& crowd, const Crow
     impostorInfo = buffer(sizeof(gpu::ImpostorArchetypeGpu), kTexels, MemoryDomain::kDevice);
     impostorRows = buffer(sizeof(gpu::ImpostorRowGpu), kTexels, MemoryDomain::kDevice);
     impostorTiles = buffer(sizeof(gpu::ImpostorTileGpu), kTexels, MemoryDomain::kDevice);
+    farPoseRows = buffer(sizeof(std::uint32_t), kTexels, MemoryDomain::kDevice);
   }
   const std::uint32_t farCapacity = atlas ? capacity : 1u;
 
@@ -172,6 +177,7 @@ CrowdResources::CrowdResources(gpu::Context& ctx, const Crowd& crowd, const Crow
   texels.quadsUint = gpu::createTexelView(dev, impostorQuads, kUints);
   texels.spriteSlots = gpu::createTexelView(dev, spriteSlots, kUints);
   texels.farSprites = gpu::createTexelView(dev, farSprites, kFloats);
+  texels.farPoseRows = gpu::createTexelView(dev, farPoseRows, VK_FORMAT_R32_UINT);
 }
 
 }  // namespace vantage::render

@@ -46,7 +46,7 @@ struct CrowdResources {
   std::unique_ptr<ImpostorAtlas> atlas;
   gpu::UniqueSampler atlasSampler;
   FarSpriteLimits sprites;
-  gpu::Buffer impostorInfo, impostorRows, impostorTiles;
+  gpu::Buffer impostorInfo, impostorRows, impostorTiles, farPoseRows;
   gpu::Buffer quadIndices;  // 4q + {0, 1, 2, 0, 2, 3} for every instance q
   // Written by the GPU each frame.
   gpu::Buffer states, stencils, palettes, buckets, draws, drawList, counters, slots, blendList,
@@ -66,7 +66,7 @@ struct CrowdResources {
     gpu::UniqueBufferView vertices, verticesUint, palettes;
     gpu::UniqueBufferView slotsUint, skinned;
     gpu::UniqueBufferView statesUint, visibleUint, bucketInfoUint, impostorsUint;
-    gpu::UniqueBufferView spriteSlots, farSprites;
+    gpu::UniqueBufferView spriteSlots, farSprites, farPoseRows;
   } texels;
 
  private:

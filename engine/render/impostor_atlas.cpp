@@ -72,19 +72,55 @@ std::vector<std::uint8_t> halveRgba8(std::span<const std::uint8_t> rgba, std::ui
   return out;
 }
 
-ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uint32_t tileSize) {
+namespace {
+
+bool usesWave(const Crowd& crowd, std::size_t archetype) {
+  for (const Instance& in : crowd.instances)
+    if (in.archetype == archetype && in.mapping == MappingKind::kWave) return true;
+  return false;
+}
+
+}  // namespace
+
+ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, const ImpostorAtlasOptions& options) {
+  const std::uint32_t tileSize = options.tileSize;
   assert(tileSize % (1u << (VANTAGE_IMPOSTOR_LEVELS - 1)) == 0);
   ImpostorAtlas atlas;
   atlas.tileSize = tileSize;
-  for (const Archetype& a : crowd.archetypes) {
-    atlas.archetypes.push_back({glm::uvec4(atlas.rowCount, 0, 0, 0)});
-    for (const Pose& p : a.viewSpace->poses()) atlas.rows.push_back(tileFrame(*a.character, p));
-    atlas.rowCount += std::uint32_t(a.viewSpace->poses().size());
+  // What the wave poses may take: the rows the key poses leave, shared evenly.
+  std::uint32_t keyRows = 0, waveArchetypes = 0;
+  for (std::size_t ai = 0; ai < crowd.archetypes.size(); ++ai) {
+    keyRows += std::uint32_t(crowd.archetypes[ai].viewSpace->poses().size());
+    waveArchetypes += options.wavePoses && usesWave(crowd, ai) ? 1 : 0;
+  }
+  const std::uint32_t waveShare =
+      waveArchetypes ? std::min(options.maxWavePoses, (options.maxRows - std::min(keyRows, options.maxRows)) / waveArchetypes) : 0;
+  for (std::size_t ai = 0; ai < crowd.archetypes.size(); ++ai) {
+    const Archetype& a = crowd.archetypes[ai];
+    gpu::ImpostorArchetypeGpu info{glm::uvec4(atlas.rowCount, 0, 0, 0)};
+    atlas.poses.insert(atlas.poses.end(), a.viewSpace->poses().begin(), a.viewSpace->poses().end());
+    PoseDistance worst;
+    if (options.wavePoses && usesWave(crowd, ai) && waveShare > 0) {
+      const WavePoseSamples samples = sampleWavePoses(a, options.bound, waveShare);
+      const auto keyPoses = std::uint32_t(a.viewSpace->poses().size());
+      info.rows.z = std::uint32_t(atlas.farPoseRows.size());
+      info.rows.w = 1;
+      for (const std::uint32_t k : samples.forStep) atlas.farPoseRows.push_back(keyPoses + k);
+      atlas.poses.insert(atlas.poses.end(), samples.poses.begin(), samples.poses.end());
+      worst = samples.worst;
+    }
+    atlas.farPoseWorst.push_back(worst);
+    atlas.archetypes.push_back(info);
+    for (std::size_t p = info.rows.x; p < atlas.poses.size(); ++p) atlas.rows.push_back(tileFrame(*a.character, atlas.poses[p]));
+    atlas.rowCount = std::uint32_t(atlas.poses.size());
   }
   for (auto& t : atlas.archetypes) t.rows.y = std::max(atlas.rowCount, 1u);
   const std::uint32_t width = tileSize * atlas.columns, height = tileSize * std::max(atlas.rowCount, 1u);
   std::vector<std::uint8_t> pixels(std::size_t{width} * height * 4, 0);
 
+  // One tile per submission: a row's tiles drawn in one pass, each from its own slot, took
+  // lavapipe longer the first time in a process (the wave scene's rows: 3.9 s, against 1.7 s one
+  // tile at a time).
   OffscreenTarget target(ctx, {tileSize, tileSize});
   Lighting light;
   for (std::size_t ai = 0; ai < crowd.archetypes.size(); ++ai) {
@@ -92,9 +128,9 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, std::uin
     const Character& c = *a.character;
     CharacterRenderer renderer(ctx, c, target.colorFormat(), kDepthFormat, 1);
     std::vector<glm::mat4> model(c.nodes.size()), palette(c.palette.size());
-    for (std::size_t p = 0; p < a.viewSpace->poses().size(); ++p) {
-      const Pose& pose = a.viewSpace->poses()[p];
-      const std::size_t row = atlas.archetypes[ai].rows.x + p;
+    const std::size_t end = ai + 1 < crowd.archetypes.size() ? atlas.archetypes[ai + 1].rows.x : atlas.rowCount;
+    for (std::size_t row = atlas.archetypes[ai].rows.x; row < end; ++row) {
+      const Pose& pose = atlas.poses[row];
       const gpu::ImpostorRowGpu& frame = atlas.rows[row];
       const float w = frame.frame.w, h = frame.size.x;
       computeModelMatrices(c, pose, model);

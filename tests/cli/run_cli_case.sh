@@ -146,17 +146,24 @@ for r in d["results"]:
     for k in ["characters", "median_frame_ms", "p95_frame_ms", "gpu_ms", "visible", "triangles",
               "point_sprites", "gpu_memory_mb", "speedup_vs_naive", "fraction_of_raster_ceiling",
               "blend_fraction_of_copy_bandwidth", "frame_times_ms", "cpu_ms_per_frame", "blended",
-              "lod_counts", "far_pose"]:
+              "lod_counts", "far_pose", "far_pose_error_rad", "far_pose_error_m"]:
         assert k in r, k
     assert r["cpu_ms_per_frame"] > 0, r["cpu_ms_per_frame"]
     # What the frame really did: every visible character at one level, the meshes blended.
     assert len(r["lod_counts"]) == 3 and sum(r["lod_counts"]) == r["visible"], (r["lod_counts"], r["visible"])
     assert r["blended"] == r["lod_counts"][0] + r["lod_counts"][1], (r["blended"], r["lod_counts"])
-    assert r["far_pose"] == "key-pose"
+    # The default far level: each wave-mapped impostor its own pose, within what the atlas met.
+    assert r["far_pose"] == "wave-poses" and 0 < r["far_pose_error_rad"] < 3.2 and r["far_pose_error_m"] >= 0, r
     assert set(r["gpu_ms"]) == {"cull", "finalize", "blend", "draw"}
 assert [r["characters"] for r in d["results"]] == [40, 80]
 PY
-    [ "$(wc -l <"$work/bench.csv")" -eq 3 ] || fail "bench CSV should have a header and 2 rows" ;;
+    [ "$(wc -l <"$work/bench.csv")" -eq 3 ] || fail "bench CSV should have a header and 2 rows"
+    # The key-pose far level, for the comparison: no wave poses, so no error to state.
+    expect 0 '' "" -- bench "$vs/sphere_1a.json" --characters 40 --frames 2 -bw 0 --size 160x90 --no-naive \
+      --far key-pose --json "$work/bench_keys.json"
+    python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["results"][0]; assert r["far_pose"]=="key-pose" and r["far_pose_error_rad"]==0, r' \
+      "$work/bench_keys.json" || fail "bench --far key-pose is not reported"
+    expect 2 "--far 'poses': expected wave-poses or key-pose" "" -- bench "$vs/sphere_1a.json" --far poses ;;
   scene_frames)
     scene=$(dirname "$assets")/mexican_wave/scene.json
     expect 0 'wrote' "" -- render "$scene" --frames 3 --size 96x64 --out "$work/frames" --validation

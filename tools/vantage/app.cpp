@@ -58,6 +58,14 @@ namespace {
 }
 }  // namespace
 
+render::SceneRenderOptions sceneRenderOptions(const Scene& scene) {
+  render::SceneRenderOptions o;
+  o.lighting = scene.lighting;
+  o.lod = scene.lod;
+  o.crowd.farPose = scene.farPose;
+  return o;
+}
+
 void installVulkanFailureHandler() { gpu::setVulkanFailureHandler(&onVulkanFailure); }
 
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation) {

@@ -16,6 +16,8 @@
 #include "gpu/commands.h"
 #include "gpu/context.h"
 #include "gpu/swapchain.h"
+#include "io/scene_json.h"
+#include "render/scene_renderer.h"
 
 struct GLFWwindow;
 
@@ -34,6 +36,8 @@ int validationResult(const gpu::Context& gpu);
 gpu::ContextOptions contextOptions(const Args& args, bool presentation);
 // The context for those options; prints the device.
 Result<std::unique_ptr<gpu::Context>> makeContext(const Args& args, bool presentation);
+// What a scene gives its renderer: its lighting, LOD thresholds and far pose.
+render::SceneRenderOptions sceneRenderOptions(const Scene& scene);
 // A failing Vulkan call (a lost device, memory run out) ends the command cleanly: one error
 // line, an unfinished MP4 removed, exit 1.
 void installVulkanFailureHandler();

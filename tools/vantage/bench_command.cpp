@@ -48,6 +48,7 @@ struct BenchOptions {
   bool naive = true;
   bool shadows = true;            // --no-shadows: without the sun's shadow pass
   bool layers = false;            // --layers: what each part of the frame costs
+  std::optional<FarPose> farPose;  // --far: the far level's pose (default: the scene's)
 };
 
 // Start-up's milestones, ms from process start: the scene file read (view spaces, characters,
@@ -75,6 +76,7 @@ struct BenchResult {
   // drawn as a mesh), and how many each level drew (full mesh, simplified mesh, impostor).
   std::uint32_t blended = 0;
   std::array<std::uint32_t, VANTAGE_MAX_LODS> lodCounts{};
+  PoseDistance farPoseError;  // wave poses: the largest the atlas met over its archetypes
   std::uint64_t triangles = 0;
   std::uint64_t pointSprites = 0;  // far characters drawn as one point each (not in triangles)
   std::uint64_t lineSprites = 0;   // or as one wide line each
@@ -134,6 +136,11 @@ Result<BenchOptions> parseOptions(const Args& args) {
   o.naive = !args.has("--no-naive");
   o.shadows = !args.has("--no-shadows");
   o.layers = args.has("--layers");
+  if (auto v = args.get("--far")) {
+    if (*v == "wave-poses") o.farPose = FarPose::kWavePoses;
+    else if (*v == "key-pose") o.farPose = FarPose::kKeyPose;
+    else return Error{"--far '" + *v + "': expected wave-poses or key-pose"};
+  }
   return o;
 }
 
@@ -184,6 +191,7 @@ struct BenchScene {
   const Character* stadium = nullptr;  // drawn with the crowd when set
   Lighting lighting;
   LodThresholds lod;
+  FarPose farPose = FarPose::kWavePoses;
 };
 
 BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& crowd,
@@ -196,6 +204,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
   gpu::FrameRing ring(gpu);
   render::SceneRenderOptions so;
   so.crowd.skinning = skinning;
+  so.crowd.farPose = scene.farPose;
   so.lighting = scene.lighting;
   so.lighting.shadows = scene.lighting.shadows && o.shadows;
   so.lod = scene.lod;
@@ -271,6 +280,9 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
   r.blended = rb.counters.visible.z;
   const render::CrowdRenderer::FrameCounts counts = renderer.frameCounts(lastSlot);
   for (std::size_t b = 0; b < counts.perBucket.size(); ++b) r.lodCounts[b % VANTAGE_MAX_LODS] += counts.perBucket[b];
+  if (const render::ImpostorAtlas* atlas = renderer.impostorAtlas())
+    for (const PoseDistance& d : atlas->farPoseWorst)
+      r.farPoseError = {std::max(r.farPoseError.radians, d.radians), std::max(r.farPoseError.metres, d.metres)};
   if (skinning == render::CrowdSkinning::kCompute && rb.counters.visible.y > renderer.skinnedCapacity())
     VANTAGE_WARN("%u characters: compute skinning output full (%u of %u vertices wanted): some "
                  "characters were not drawn", count, rb.counters.visible.y, renderer.skinnedCapacity());
@@ -368,7 +380,7 @@ BenchResult benchOne(gpu::Context& gpu, const BenchScene& scene, const Crowd& cr
 int runBench(int argc, char** argv, std::chrono::steady_clock::time_point processStart) {
   auto args = parse(argc, argv, 2,
                     {"--characters", "--frames", "--size", "--json", "--csv", "--png", "--device",
-                     "-bw", "-br", "-bf"},
+                     "-bw", "-br", "-bf", "--far"},
                     {"-b", "-bt", "--validation", "--no-naive", "--no-shadows", "--layers"});
   if (!args) {
     return usageError("bench", args.error().message);
@@ -409,6 +421,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     if (sc->hasStadium) scene.stadium = &sc->stadium;
     scene.lighting = sc->lighting;
     scene.lod = sc->lod;
+    scene.farPose = sc->farPose;
     if (!args->get("--characters")) options->counts = {loadedScene->layout.characters};
   } else {
     std::stringstream ss(args->positional[0]);
@@ -430,6 +443,7 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     scene.camera = [](float t) { return stadiumCamera(StadiumGridOptions{}, t); };
     scene.lighting.shadows = false;  // no stands for shadows to fall on
   }
+  if (options->farPose) scene.farPose = *options->farPose;
   const std::vector<Archetype>& archetypes = scene.archetypes;
 
   StartupStamps startup;
@@ -494,7 +508,9 @@ int runBench(int argc, char** argv, std::chrono::steady_clock::time_point proces
     j["visible"] = r.visible;
     j["blended"] = r.blended;
     j["lod_counts"] = r.lodCounts;  // by level: full mesh, simplified mesh, impostor
-    j["far_pose"] = "key-pose";     // the impostor level shows each character's nearest key pose
+    j["far_pose"] = farPoseName(scene.farPose);  // what pose the impostor level shows
+    j["far_pose_error_rad"] = r.farPoseError.radians;  // wave poses: the atlas's worst joint error
+    j["far_pose_error_m"] = r.farPoseError.metres;
     j["triangles"] = r.triangles;
     j["point_sprites"] = r.pointSprites;
     j["line_sprites"] = r.lineSprites;

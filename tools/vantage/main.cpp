@@ -43,11 +43,12 @@ const CommandHelp kCommands[] = {
     {"bench",
      "  bench SCENE.json|VIEWSPACE.json[,...] [--characters 1000,10000] [--frames N] [--size WxH]\n"
      "       [--json FILE] [--csv FILE] [--png FILE] [--no-naive] [--no-shadows] [--layers]\n"
-     "       [-b] [-bw S] [-br S] [-bf FILE] [-bt]\n"
+     "       [--far wave-poses|key-pose] [-b] [-bw S] [-br S] [-bf FILE] [-bt]\n"
      "         the GPU crowd pipeline (a scene, or a synthetic stadium of those archetypes): frame\n"
      "         times (the --frames spread over one loop of a scene's camera path), GPU pass times,\n"
      "         and naive / raster / bandwidth ratios measured in the same run; --layers: what the\n"
-     "         sky, scenery, meshes, impostors and shadow casters each cost\n"},
+     "         sky, scenery, meshes, impostors and shadow casters each cost; --far: the pose far\n"
+     "         characters show (default: the scene's render.farPose)\n"},
     {"stadium",
      "  stadium --out FILE.glb [--rows N] [--inner-radius X,Z] [--row-depth M] [--row-rise M]\n"
      "         write the procedural stands as glTF (for a scene's stadium.file)\n"},

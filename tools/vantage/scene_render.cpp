@@ -67,9 +67,7 @@ int renderScene(const Args& args, const std::string& input, const OutputName& ou
   InterruptScope interrupt;
 
   gpu::FrameRing ring(gpu);
-  render::SceneRenderOptions ro;
-  ro.lighting = scene.lighting;
-  ro.lod = scene.lod;
+  const render::SceneRenderOptions ro = sceneRenderOptions(scene);
   render::SceneRenderer sceneRenderer(gpu, scene.crowd, scenery,
                                       render::kOffscreenColorFormat, render::kDepthFormat, ring.size(), ro);
   render::CrowdRenderer& renderer = sceneRenderer.crowd();

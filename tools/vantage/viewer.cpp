@@ -266,9 +266,7 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
     else VANTAGE_INFO("picked nothing at (%.0f, %.0f)", pixel.x, pixel.y);
   };
 
-  render::SceneRenderOptions ro;
-  ro.lighting = scene.lighting;
-  ro.lod = scene.lod;
+  const render::SceneRenderOptions ro = sceneRenderOptions(scene);
   return runViewer(gpu, window, scene.crowd, scene.hasStadium ? &scene.stadium : nullptr, ro, options,
                    [&](VkExtent2D extent, float dt, const render::CrowdRenderer::FrameCounts& counts, float averageMs) {
     const ImGuiIO& io = ImGui::GetIO();

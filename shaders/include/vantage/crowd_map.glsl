@@ -48,14 +48,17 @@ float wrapPi(float a) {
 
 // Instance `index` of instances[], whose mapping kind is `mapping`. `pathSample`: the wave path
 // sample the camera follows (waveCamera); off the wave, the archetype's last (farPose.y 0).
-LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch, out uint pathSample) {
+// `pathParam`: the wave parameter s in [0, 1] (0 off the wave).
+LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch, out uint pathSample, out float pathParam) {
   pathSample = arch.offsets2.z + VANTAGE_WAVE_SAMPLES - 1u;
+  pathParam = 0.0;
   if (mapping == VANTAGE_MAPPING_WAVE) {
     const vec4 shape = instanceTexel(index, 8);
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
     const float phi = wrapPi(shape.w - frame.wave.x + shape.y);
-    return waveCamera(arch.offsets2.z, clamp(0.5 - phi / shape.z, 0.0, 1.0), pathSample);
+    pathParam = clamp(0.5 - phi / shape.z, 0.0, 1.0);
+    return waveCamera(arch.offsets2.z, pathParam, pathSample);
   }
   const vec3 p = (instanceMatrix(index, 4) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;

@@ -316,20 +316,27 @@ struct EnvironmentVertexGpu {
 };
 VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
 
-// Far characters as camera-facing impostors: one atlas tile per (key pose, yaw bin), rendered
-// at start-up from the character itself (render/impostor_atlas.h).
+// Far characters as camera-facing impostors: one atlas tile per (pose, yaw bin), rendered at
+// start-up from the character itself (render/impostor_atlas.h). An archetype's rows are its key
+// poses, then (with wave poses: crowd/far_poses.h) blended poses sampled along its wave path,
+// which a wave-mapped far character looks up by its path parameter s in a table of this many
+// entries (entry round(s * (steps - 1)): its row).
 #define VANTAGE_IMPOSTOR_YAW_BINS 8u
 // The atlas holds its tiles at this many sizes side by side, each level half the one before
 // (64, 32, 16, 8 texels): an impostor reads the coarsest whose texels are no larger than its
 // pixels (vantage/impostor_sprite.glsl, atlasLevel).
 #define VANTAGE_IMPOSTOR_LEVELS 4u
 
+#define VANTAGE_FAR_POSE_STEPS 1024u
+
 struct ImpostorArchetypeGpu {
-  uvec4 rows;  // x first atlas row (one row per key pose), y atlas rows in all
+  // x first atlas row (its key poses' rows first), y atlas rows in all, z first entry of its
+  // far-pose table, w 1 where that table exists (wave poses sampled), else 0
+  uvec4 rows;
 };
 VANTAGE_CHECK_LAYOUT(ImpostorArchetypeGpu, 16);
 
-// One atlas row = one key pose: the frame its tiles show, as tight as the pose allows (a narrow
+// One atlas row = one pose: the frame its tiles show, as tight as the pose allows (a narrow
 // quad for arms down, a wide one for arms out): less fill for the same picture.
 struct ImpostorRowGpu {
   vec4 frame;  // xyz centre (character space), w width (character units)
