@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadScene{"MissingViewSpace", "\"wave_red.json\"", "\"wave_green.json\"", "archetypes[1].viewSpace"},
         BadScene{"EscapingViewSpace", "\"wave_red.json\"", "\"../viewspaces/sphere_1a.json\"", "outside"},
-        BadScene{"WaveWidthOutOfRange", "\"width\": 1.2", "\"width\": -3", "crowd.mapping.width: must be in"},
+        BadScene{"WaveWidthOutOfRange", "\"width\": 0.8", "\"width\": -3", "crowd.mapping.width: must be in"},
         BadScene{"UnknownMapping", "\"kind\": \"wave\"", "\"kind\": \"tsunami\"", "crowd.mapping.kind"},
         BadScene{"UnknownCameraKeyField", "\"time\": 4,", "\"unused\": 4,", "camera.keys[1].unused: unknown key"},
         BadScene{"TooManyCharacters", "\"characters\": 10000", "\"characters\": 9000000", "crowd.characters"},
