@@ -73,10 +73,10 @@ foreach(case wrong_slot_type right_slot_type)
                    ${reflect_dir}/${case}.cpp)
   set_tests_properties(reflect.${case} PROPERTIES LABELS cpu)
 endforeach()
-# The compiler's own words for a slot of the wrong type (its exit status is not enough: any error
-# would do).
-set_tests_properties(reflect.wrong_slot_type PROPERTIES
-                     PASS_REGULAR_EXPRESSION "cannot convert[^\n]*STORAGE_BUFFER[^\n]*to[^\n]*UNIFORM_TEXEL_BUFFER")
+# The compiler's own words for a slot of the wrong type, gcc's or clang's (its exit status is not
+# enough: any error would do).
+set_tests_properties(reflect.wrong_slot_type PROPERTIES PASS_REGULAR_EXPRESSION
+                     "(cannot convert|no viable conversion from)[^\n]*STORAGE_BUFFER[^\n]*to[^\n]*UNIFORM_TEXEL_BUFFER")
 vantage_add_test(vantage_descriptor_tests SOURCES descriptors_test.cpp DEPENDS vantage_shaders LABELS cpu)
 vantage_add_test(vantage_crowd_tables_tests SOURCES crowd_tables_test.cpp DEPENDS vantage_render vantage_io
                  LABELS cpu)
