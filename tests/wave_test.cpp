@@ -174,3 +174,56 @@ TEST_F(WaveScene, FarCharactersShowTheirOwnPoseAndNeverSnap) {
 
 }  // namespace
 }  // namespace vantage
+
+namespace vantage {
+namespace {
+
+// A far character drawn alone about 24 px tall covers what its full mesh covers at the same
+// blended pose and size: intersection over union at least 0.75, for each archetype, seated,
+// rising and at the crest (the wave parameter s at 0, 0.25 and 0.5: phase and the look-at set
+// it), seen from the front and from a three-quarter view.
+TEST_F(WaveScene, FarCharactersAt24PixelsHaveTheirMeshesSilhouette) {
+  const Scene scene = test::loadWaveScene(30);
+  const VkExtent2D extent{240, 240};
+  render::OffscreenTarget target(*ctx_, extent);
+  for (std::uint32_t a = 0; a < scene.crowd.archetypes.size(); ++a) {
+    for (const float s : {0.0f, 0.25f, 0.5f}) {
+      Crowd crowd;
+      crowd.archetypes = {scene.crowd.archetypes[a]};
+      crowd.waveCenter = {0.0f, 0.0f, -50.0f};  // the character and the look-at share an azimuth
+      Instance in;
+      in.mapping = MappingKind::kWave;
+      in.waveWidth = 0.8f;
+      in.phase = (0.5f - s) * in.waveWidth;  // s = 0.5 - phase / width
+      crowd.instances = {in};
+      render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+      for (const float side : {0.0f, 0.7f}) {
+        // 24 px for 1.8 m on 240 px with a 60 degree field of view: about 15.6 m away.
+        const float distance = 1.8f * float(extent.height) / (2.0f * 24.0f * std::tan(glm::radians(30.0f)));
+        GlobalCamera cam;
+        cam.lookAt = {0.0f, 0.9f, 0.0f};
+        cam.position = cam.lookAt + distance * glm::vec3(std::sin(side), 0.05f, std::cos(side));
+        auto silhouette = [&](bool far) {
+          render::CrowdFrameSettings settings;
+          for (float& p : settings.lod.pixels) p = far ? 1e9f : 0.0f;
+          std::vector<std::uint8_t> px;
+          const auto rb = test::renderCrowdFrame(*ctx_, renderer, target, cam, settings, &px);
+          EXPECT_EQ(rb.slots.at(0).info.y % VANTAGE_MAX_LODS, far ? render::kFarLod : 0u);
+          std::vector<bool> on(px.size() / 4);
+          for (std::size_t i = 0; i < on.size(); ++i) on[i] = !(px[4 * i] == 0 && px[4 * i + 1] == 0 && px[4 * i + 2] == 255);
+          return on;
+        };
+        const auto far = silhouette(true), mesh = silhouette(false);
+        std::size_t both = 0, either = 0, meshPixels = 0;
+        for (std::size_t i = 0; i < far.size(); ++i) both += far[i] && mesh[i], either += far[i] || mesh[i], meshPixels += mesh[i];
+        ASSERT_GT(meshPixels, 40u);
+        const double iou = double(both) / double(either);
+        EXPECT_GE(iou, 0.75) << "archetype " << a << ", s " << s << ", side " << side;
+        std::printf("archetype %u s %.2f side %.1f: IoU %.3f (%zu mesh pixels)\n", a, s, side, iou, meshPixels);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vantage
