@@ -26,7 +26,7 @@ layout(location = 2) out vec3 outColor;
 
 void main() {
   const uvec2 entry = texelFetch(drawListTexels, gl_InstanceIndex).xy;
-  const int t = 4 * gl_VertexIndex;
+  const int t = VANTAGE_CROWD_VERTEX_TEXELS * gl_VertexIndex;
   const CrowdVertexGpu v = CrowdVertexGpu(texelFetch(vertexTexels, t), texelFetch(vertexTexels, t + 1),
                                           texelFetch(vertexTexels, t + 2), texelFetch(vertexTexelsUint, t + 3));
   const uint base = entry.y * frame.counts.z;
@@ -45,13 +45,13 @@ void main() {
     n += w * (mat3(m) * v.normal.xyz);
   }
   const int instance = int(entry.x) * VANTAGE_INSTANCE_TEXELS;
-  const mat4 placement = texelMatrix(instanceTexels, instance);  // texels 0-3
+  const mat4 placement = texelMatrix(instanceTexels, instance + VANTAGE_INSTANCE_TEXEL_PLACEMENT);
   const vec4 world = placement * vec4(p, 1.0);
   outWorldPos = world.xyz;
   outNormal = mat3(placement) * n;
   // The draw list holds options.z entries per bucket (archetype * VANTAGE_MAX_LODS + lod).
   outColor = lodColorOr(unpackUnorm4x8(v.joints.z).rgb *
-                            texelFetch(instanceTexels, instance + 10).rgb,  // tint
+                            texelFetch(instanceTexels, instance + VANTAGE_INSTANCE_TEXEL_TINT).rgb,
                         (uint(gl_InstanceIndex) / frame.options.z) % VANTAGE_MAX_LODS);
   gl_Position = frame.viewProj * world;
 }

@@ -32,7 +32,7 @@ void main() {
   // Fields are read where they are needed, not as whole structs: on lavapipe every loaded float
   // is a gather (and every store dear). The world bound against the six planes (conservative);
   // a culled instance stores nothing unless it just left the view.
-  const vec4 bound = texelFetch(instanceTexels, int(min(index, frame.counts.x - 1u)) * VANTAGE_INSTANCE_TEXELS + 11);
+  const vec4 bound = texelFetch(instanceTexels, int(min(index, frame.counts.x - 1u)) * VANTAGE_INSTANCE_TEXELS + VANTAGE_INSTANCE_TEXEL_BOUND);
   // Culling off (counts.w 0) folds into the test, not a branch of its own (docs/OVERVIEW.md, shaders/).
   bool visible = instance;
   for (int p = 0; p < 6; ++p)
@@ -46,7 +46,7 @@ void main() {
   if (count != 0u && subgroupElect()) first = atomicAdd(counters.visible.x, count);
   first = subgroupBroadcastFirst(first);
   if (!visible) {
-    if (instance && texelFetch(stateTexelsUint, int(index) * 3 + 2).y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
+    if (instance && texelFetch(stateTexelsUint, int(index) * VANTAGE_STATE_TEXELS + VANTAGE_STATE_TEXEL_INFO).y != VANTAGE_NONE) states[index].info.y = VANTAGE_NONE;
     return;
   }
   const uint slot = first + subgroupBallotExclusiveBitCount(ballot);

@@ -37,7 +37,7 @@ struct Member {
 };
 
 Member member(uint slot) {
-  const int t = int(slot) * 3;
+  const int t = int(slot) * VANTAGE_FAR_SPRITE_TEXELS;
   const vec4 part = texelFetch(spriteTexels, t), tile = texelFetch(spriteTexels, t + 1);
   Member m;
   m.lo = part.xy + frame.viewport.zw;

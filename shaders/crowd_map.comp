@@ -83,16 +83,12 @@ void main() {
   const uint slot = gl_GlobalInvocationID.x;
   if (slot >= counters.visible.x) return;
   const uint index = texelFetch(visibleTexels, int(slot)).x;
-  const vec4 bound = instanceTexel(index, 11);
+  const vec4 bound = instanceTexel(index, VANTAGE_INSTANCE_TEXEL_BOUND);
   const uvec4 info = texelFetch(instanceTexelsUint, int(index) * VANTAGE_INSTANCE_TEXELS + 9);
-  const mat4 placement = instanceMatrix(index, 0);
+  const mat4 placement = instanceMatrix(index, VANTAGE_INSTANCE_TEXEL_PLACEMENT);
 
-  const int a = int(info.x) * 8;  // CrowdArchetypeGpu: four uvec4s, then four vec4s
-  const CrowdArchetypeGpu arch = CrowdArchetypeGpu(
-      texelFetch(archetypeTexelsUint, a), texelFetch(archetypeTexelsUint, a + 1), texelFetch(archetypeTexelsUint, a + 2),
-      texelFetch(archetypeTexelsUint, a + 3), texelFetch(archetypeTexels, a + 4), texelFetch(archetypeTexels, a + 5),
-      texelFetch(archetypeTexels, a + 6), texelFetch(archetypeTexels, a + 7));
-  const uvec4 state = texelFetch(stateTexelsUint, int(index) * 3 + 2);  // info
+  const CrowdArchetypeGpu arch = fetchArchetype(archetypeTexelsUint, archetypeTexels, info.x);
+  const uvec4 state = texelFetch(stateTexelsUint, int(index) * VANTAGE_STATE_TEXELS + VANTAGE_STATE_TEXEL_INFO);
 
   const uint lod = chooseLod(projectedRadius(bound.xyz, bound.w), state.z != 0u ? state.x : 0u, arch.stencil.z);
   uint pathSample;
@@ -113,19 +109,18 @@ void main() {
     const bool wavePose = info.y == VANTAGE_MAPPING_WAVE && rows.w != 0u;
     const uint step = uint(pathParam * float(VANTAGE_FAR_POSE_STEPS - 1u) + 0.5);
     const uint tabled = texelFetch(farPoseTexels, int(rows.z + step)).x;
-    const uvec2 known = texelFetch(waveTexelsUint, int(pathSample) * 3 + 2).xy;  // farPose
+    const uvec2 known = texelFetch(waveTexelsUint, int(pathSample) * VANTAGE_WAVE_SAMPLE_TEXELS + VANTAGE_WAVE_SAMPLE_TEXEL_FAR_POSE).xy;
     const uint searched = nearestKeyPose(arch, cam, wavePose || known.y != 0u ? 0u : arch.counts.x);
     const uint pose = wavePose ? tabled : known.y != 0u ? known.x : searched;
     stencils[slot].header = uvec4(0u, index, pose, 0u);
     // Its quad: the pose's frame placed in the world (placements turn about +Y and scale).
     const uint row = rows.x + pose;
-    const ImpostorRowGpu tile = ImpostorRowGpu(texelFetch(rowTexels, int(row) * 2),
-                                               texelFetch(rowTexels, int(row) * 2 + 1));
-    const float scale = instanceTexel(index, 8).x;
+    const ImpostorRowGpu tile = fetchImpostorRow(rowTexels, row);
+    const float scale = instanceTexel(index, VANTAGE_INSTANCE_TEXEL_SHAPE).x;
     ImpostorQuadGpu q;
     q.center = vec4((placement * vec4(tile.frame.xyz, 1.0)).xyz, atan(placement[2].x, placement[2].z));
     q.size = vec4(tile.frame.w * scale, tile.size.x * scale, 0.0, 0.0);
-    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, 10).rgb), 1.0)), 0u, 0u);
+    q.tile = uvec4(row, packUnorm4x8(vec4(encodeSrgb(instanceTexel(index, VANTAGE_INSTANCE_TEXEL_TINT).rgb), 1.0)), 0u, 0u);
     pixels = impostorPixels(q, sprite);
     q.size.z = pixels;
     q.tile.z = sprite ? 1u : 0u;  // crowd_pair.comp classes the sprites

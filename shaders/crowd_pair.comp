@@ -25,15 +25,15 @@ layout(set = 0, binding = 34) uniform samplerBuffer spriteTexels;  // the map pa
 // Instance i's slot this frame if it is a sprite (the map pass flagged it), else VANTAGE_NONE.
 uint spriteSlot(uint i) {
   if (i >= frame.counts.x) return VANTAGE_NONE;
-  const uint s = texelFetch(stateTexelsUint, int(i) * 3 + 2).y;
+  const uint s = texelFetch(stateTexelsUint, int(i) * VANTAGE_STATE_TEXELS + VANTAGE_STATE_TEXEL_INFO).y;
   if (s >= counters.visible.x || texelFetch(visibleTexels, int(s)).x != i) return VANTAGE_NONE;  // culled
   const bool impostor = texelFetch(slotTexels, int(s)).y % VANTAGE_MAX_LODS == frame.options.x;
-  return impostor && texelFetch(quadTexelsUint, int(s) * 3 + 2).z != 0u ? s : VANTAGE_NONE;
+  return impostor && texelFetch(quadTexelsUint, int(s) * VANTAGE_IMPOSTOR_QUAD_TEXELS + VANTAGE_IMPOSTOR_QUAD_TEXEL_TILE).z != 0u ? s : VANTAGE_NONE;
 }
 
 // The tile's covered part of slot s's sprite on screen (pixels): lo, hi corners (the map pass).
 void spritePart(uint s, out vec2 lo, out vec2 hi) {
-  const vec4 part = texelFetch(spriteTexels, int(s) * 3);
+  const vec4 part = texelFetch(spriteTexels, int(s) * VANTAGE_FAR_SPRITE_TEXELS);
   lo = part.xy;
   hi = part.zw;
 }

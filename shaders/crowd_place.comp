@@ -22,7 +22,7 @@ void main() {
   if (slot >= counters.visible.x) return;
   const uvec4 info = texelFetch(slotTexels, int(slot));  // x instance, y bucket
   if (info.y % VANTAGE_MAX_LODS != frame.options.x) return;  // not an impostor: its quad is stale
-  if (texelFetch(quadTexelsUint, int(slot) * 3 + 2).z == 0u) return;  // a quad
+  if (texelFetch(quadTexelsUint, int(slot) * VANTAGE_IMPOSTOR_QUAD_TEXELS + VANTAGE_IMPOSTOR_QUAD_TEXEL_TILE).z == 0u) return;  // a quad
   const uvec4 sprite = texelFetch(spriteSlotTexels, int(slot));  // 1 + class (0: none), rank, partner
   if (sprite.x == 0u) return;  // drawn with its neighbour
   const uint first = sprites[(info.y / VANTAGE_MAX_LODS) * VANTAGE_SPRITE_CLASSES + sprite.x - 1u].first;

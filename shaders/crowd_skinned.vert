@@ -19,7 +19,7 @@ layout(location = 2) out vec3 outColor;
 void main() {
   // gl_VertexIndex is local to the level (vertexOffset 0): the character's skinned copy.
   const CrowdSlotGpu s = CrowdSlotGpu(texelFetch(slotTexels, int(texelFetch(drawListTexels, gl_InstanceIndex).y)));
-  const int t = 2 * int(s.info.z + uint(gl_VertexIndex));
+  const int t = VANTAGE_CROWD_SKINNED_TEXELS * int(s.info.z + uint(gl_VertexIndex));
   const CrowdSkinnedGpu v = CrowdSkinnedGpu(texelFetch(skinnedTexels, t), texelFetch(skinnedTexels, t + 1));
   outWorldPos = v.position.xyz;
   outNormal = v.normal.xyz;

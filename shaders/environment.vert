@@ -42,7 +42,7 @@ void light(vec3 color, vec3 n, out vec3 sunlit, out vec3 shadowed) {
 }
 
 void main() {
-  const int t = 3 * gl_VertexIndex;
+  const int t = VANTAGE_ENVIRONMENT_VERTEX_TEXELS * gl_VertexIndex;
   const EnvironmentVertexGpu v =
       EnvironmentVertexGpu(texelFetch(vertexTexels, t), texelFetch(vertexTexels, t + 1), texelFetch(vertexTexels, t + 2));
   const vec3 p = v.position.xyz, toPoint = p - frame.cameraPosition.xyz;

@@ -31,9 +31,9 @@ LocalCamera waveCamera(uint first, float s, out uint pathSample) {
   const uint i = min(uint(x), VANTAGE_WAVE_SAMPLES - 2u);
   const float f = x - float(i);
   pathSample = first + i;
-  const int t = int(first + i) * 3;  // waveTexels: lookAtTime, directionDistance (farPose unused)
+  const int t = int(first + i) * VANTAGE_WAVE_SAMPLE_TEXELS;  // lookAtTime, directionDistance (farPose unused)
   const WaveSampleGpu a = WaveSampleGpu(texelFetch(waveTexels, t), texelFetch(waveTexels, t + 1), uvec4(0u));
-  const WaveSampleGpu b = WaveSampleGpu(texelFetch(waveTexels, t + 3), texelFetch(waveTexels, t + 4), uvec4(0u));
+  const WaveSampleGpu b = WaveSampleGpu(texelFetch(waveTexels, t + VANTAGE_WAVE_SAMPLE_TEXELS), texelFetch(waveTexels, t + VANTAGE_WAVE_SAMPLE_TEXELS + 1), uvec4(0u));
   return LocalCamera(a.lookAtTime.xyz + f * (b.lookAtTime.xyz - a.lookAtTime.xyz),
                      normalize(a.directionDistance.xyz + f * (b.directionDistance.xyz - a.directionDistance.xyz)),
                      a.directionDistance.w + f * (b.directionDistance.w - a.directionDistance.w),
@@ -53,16 +53,16 @@ LocalCamera mapCamera(uint index, uint mapping, CrowdArchetypeGpu arch, out uint
   pathSample = arch.offsets2.z + VANTAGE_WAVE_SAMPLES - 1u;
   pathParam = 0.0;
   if (mapping == VANTAGE_MAPPING_WAVE) {
-    const vec4 shape = instanceTexel(index, 8);
+    const vec4 shape = instanceTexel(index, VANTAGE_INSTANCE_TEXEL_SHAPE);
     // Azimuths come from the CPU (crowd/reference.cpp waveAzimuth): no atan on the GPU, whose
     // precision Vulkan leaves loose.
     const float phi = wrapPi(shape.w - frame.wave.x + shape.y);
     pathParam = clamp(0.5 - phi / shape.z, 0.0, 1.0);
     return waveCamera(arch.offsets2.z, pathParam, pathSample);
   }
-  const vec3 p = (instanceMatrix(index, 4) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
+  const vec3 p = (instanceMatrix(index, VANTAGE_INSTANCE_TEXEL_INVERSE) * vec4(frame.cameraPosition.xyz, 1.0)).xyz;
   const vec3 offset = arch.defaultLookAt.xyz - p;
   const float d = length(offset);
   return LocalCamera(arch.defaultLookAt.xyz, d > 1e-6 ? offset / d : arch.fallbackDirection.xyz, d,
-                     frame.cameraPosition.w + instanceTexel(index, 8).y);
+                     frame.cameraPosition.w + instanceTexel(index, VANTAGE_INSTANCE_TEXEL_SHAPE).y);
 }

@@ -15,10 +15,14 @@ using uvec4 = glm::uvec4;
 using mat4 = glm::mat4;
 using uint = std::uint32_t;
 #define VANTAGE_CHECK_LAYOUT(T, size) static_assert(sizeof(T) == (size), #T " size")
+// A layout read as texels of 16 bytes (a uniform texel buffer of four floats or uints): its
+// texel count, which the shaders' fetches use, is its size.
+#define VANTAGE_CHECK_TEXELS(T, texels) static_assert(sizeof(T) == (texels) * 16, #T " texels")
 #define VANTAGE_CHECK_OFFSET(T, m, off) static_assert(offsetof(T, m) == (off), #T "." #m)
 #else
 #define VANTAGE_CHECK_LAYOUT(T, size)
 #define VANTAGE_CHECK_OFFSET(T, m, off)
+#define VANTAGE_CHECK_TEXELS(T, texels)
 #endif
 
 // Work-group size of skin.comp: 64 keeps lavapipe's per-group task overhead small while
@@ -131,6 +135,19 @@ struct CrowdArchetypeGpu {
   vec4 fallbackDirection; // xyz: the first key view's direction
 };
 VANTAGE_CHECK_LAYOUT(CrowdArchetypeGpu, 128);
+// As texels (crowd_map.comp): the four uvec4s, then the four vec4s.
+#define VANTAGE_ARCHETYPE_TEXELS 8
+#define VANTAGE_ARCHETYPE_TEXEL_BOUND 4
+VANTAGE_CHECK_TEXELS(CrowdArchetypeGpu, VANTAGE_ARCHETYPE_TEXELS);
+VANTAGE_CHECK_OFFSET(CrowdArchetypeGpu, bound, VANTAGE_ARCHETYPE_TEXEL_BOUND * 16);
+#ifndef __cplusplus
+// Archetype i from its uint and float views of the same texels.
+CrowdArchetypeGpu fetchArchetype(usamplerBuffer uints, samplerBuffer floats, uint i) {
+  const int a = int(i) * VANTAGE_ARCHETYPE_TEXELS, f = a + VANTAGE_ARCHETYPE_TEXEL_BOUND;
+  return CrowdArchetypeGpu(texelFetch(uints, a), texelFetch(uints, a + 1), texelFetch(uints, a + 2), texelFetch(uints, a + 3),
+                           texelFetch(floats, f), texelFetch(floats, f + 1), texelFetch(floats, f + 2), texelFetch(floats, f + 3));
+}
+#endif
 
 struct KeyViewGpu {
   vec4 lookAtTime;  // xyz look-at, w sampling time
@@ -138,6 +155,8 @@ struct KeyViewGpu {
   uvec4 stations;   // x first station (global), y station count
 };
 VANTAGE_CHECK_LAYOUT(KeyViewGpu, 48);
+#define VANTAGE_KEY_VIEW_TEXELS 3
+VANTAGE_CHECK_TEXELS(KeyViewGpu, VANTAGE_KEY_VIEW_TEXELS);
 
 struct StationGpu {
   vec4 distancePose;  // x distance, y pose index (as float bits: uintBitsToFloat)
@@ -171,6 +190,10 @@ struct WaveSampleGpu {
   uvec4 farPose;
 };
 VANTAGE_CHECK_LAYOUT(WaveSampleGpu, 48);
+#define VANTAGE_WAVE_SAMPLE_TEXELS 3
+#define VANTAGE_WAVE_SAMPLE_TEXEL_FAR_POSE 2
+VANTAGE_CHECK_TEXELS(WaveSampleGpu, VANTAGE_WAVE_SAMPLE_TEXELS);
+VANTAGE_CHECK_OFFSET(WaveSampleGpu, farPose, VANTAGE_WAVE_SAMPLE_TEXEL_FAR_POSE * 16);
 
 // Placement and its inverse are computed once on the CPU (crowd/crowd.cpp placementMatrix):
 // no trigonometry per vertex, and the rigid mapping uses bit-identical matrices on both sides.
@@ -184,13 +207,21 @@ struct InstanceGpu {
                      // xyz centre, w radius; culling reads only this for characters it drops
 };
 VANTAGE_CHECK_LAYOUT(InstanceGpu, 192);
-// Culling and the map pass fetch an instance as texels of 16 bytes (crowd_map.comp): placement
-// 0-3, inverse 4-7, shape 8, info 9, tint 10, bound 11.
+// Culling and the map pass fetch an instance as texels of 16 bytes (crowd_map.comp).
 #define VANTAGE_INSTANCE_TEXELS 12
-VANTAGE_CHECK_OFFSET(InstanceGpu, shape, 8 * 16);
-VANTAGE_CHECK_OFFSET(InstanceGpu, info, 9 * 16);
-VANTAGE_CHECK_OFFSET(InstanceGpu, tint, 10 * 16);
-VANTAGE_CHECK_OFFSET(InstanceGpu, bound, 11 * 16);
+#define VANTAGE_INSTANCE_TEXEL_PLACEMENT 0  // four: a mat4
+#define VANTAGE_INSTANCE_TEXEL_INVERSE 4    // four
+#define VANTAGE_INSTANCE_TEXEL_SHAPE 8
+#define VANTAGE_INSTANCE_TEXEL_INFO 9
+#define VANTAGE_INSTANCE_TEXEL_TINT 10
+#define VANTAGE_INSTANCE_TEXEL_BOUND 11
+VANTAGE_CHECK_TEXELS(InstanceGpu, VANTAGE_INSTANCE_TEXELS);
+VANTAGE_CHECK_OFFSET(InstanceGpu, placement, VANTAGE_INSTANCE_TEXEL_PLACEMENT * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, inverse, VANTAGE_INSTANCE_TEXEL_INVERSE * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, shape, VANTAGE_INSTANCE_TEXEL_SHAPE * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, info, VANTAGE_INSTANCE_TEXEL_INFO * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, tint, VANTAGE_INSTANCE_TEXEL_TINT * 16);
+VANTAGE_CHECK_OFFSET(InstanceGpu, bound, VANTAGE_INSTANCE_TEXEL_BOUND * 16);
 
 // Persistent per instance across frames: a culled character keeps its local camera.
 struct InstanceStateGpu {
@@ -200,6 +231,10 @@ struct InstanceStateGpu {
                            // z 1 once the local camera has been set
 };
 VANTAGE_CHECK_LAYOUT(InstanceStateGpu, 48);
+#define VANTAGE_STATE_TEXELS 3
+#define VANTAGE_STATE_TEXEL_INFO 2
+VANTAGE_CHECK_TEXELS(InstanceStateGpu, VANTAGE_STATE_TEXELS);
+VANTAGE_CHECK_OFFSET(InstanceStateGpu, info, VANTAGE_STATE_TEXEL_INFO * 16);
 
 // One visible character's stencil: entries are (view, station, weight bits, beta bits).
 struct StencilGpu {
@@ -291,6 +326,8 @@ struct FarSpriteGpu {
   vec4 shade;  // xyz the tint (sRGB-encoded as the atlas; impostorTint), w the depth (NDC z)
 };
 VANTAGE_CHECK_LAYOUT(FarSpriteGpu, 48);
+#define VANTAGE_FAR_SPRITE_TEXELS 3
+VANTAGE_CHECK_TEXELS(FarSpriteGpu, VANTAGE_FAR_SPRITE_TEXELS);
 
 // Static scenery (the stands, the pitch): per-frame constants (uniform buffer).
 struct EnvironmentFrameGpu {
@@ -315,6 +352,8 @@ struct EnvironmentVertexGpu {
   vec4 color;     // rgb linear base colour; w relief steps: rows a metre upward (1 / riser height)
 };
 VANTAGE_CHECK_LAYOUT(EnvironmentVertexGpu, 48);
+#define VANTAGE_ENVIRONMENT_VERTEX_TEXELS 3
+VANTAGE_CHECK_TEXELS(EnvironmentVertexGpu, VANTAGE_ENVIRONMENT_VERTEX_TEXELS);
 
 // Far characters as camera-facing impostors: one atlas tile per (pose, yaw bin), rendered at
 // start-up from the character itself (render/impostor_atlas.h). An archetype's rows are its key
@@ -343,6 +382,14 @@ struct ImpostorRowGpu {
   vec4 size;   // x height
 };
 VANTAGE_CHECK_LAYOUT(ImpostorRowGpu, 32);
+#define VANTAGE_IMPOSTOR_ROW_TEXELS 2
+VANTAGE_CHECK_TEXELS(ImpostorRowGpu, VANTAGE_IMPOSTOR_ROW_TEXELS);
+#ifndef __cplusplus
+ImpostorRowGpu fetchImpostorRow(samplerBuffer rows, uint row) {
+  const int t = int(row) * VANTAGE_IMPOSTOR_ROW_TEXELS;
+  return ImpostorRowGpu(texelFetch(rows, t), texelFetch(rows, t + 1));
+}
+#endif
 
 // One atlas tile (row * VANTAGE_IMPOSTOR_YAW_BINS + bin): the part of its row's frame that the
 // character covers from that side (the texels with any alpha), as fractions of the tile, x from
@@ -362,6 +409,10 @@ struct ImpostorQuadGpu {
                 // z 1: drawn as a sprite (FarSpriteClassGpu), 0: as a quad
 };
 VANTAGE_CHECK_LAYOUT(ImpostorQuadGpu, 48);
+#define VANTAGE_IMPOSTOR_QUAD_TEXELS 3
+#define VANTAGE_IMPOSTOR_QUAD_TEXEL_TILE 2
+VANTAGE_CHECK_TEXELS(ImpostorQuadGpu, VANTAGE_IMPOSTOR_QUAD_TEXELS);
+VANTAGE_CHECK_OFFSET(ImpostorQuadGpu, tile, VANTAGE_IMPOSTOR_QUAD_TEXEL_TILE * 16);
 
 // One bind-pose vertex of an archetype LOD mesh (vertex pulling).
 struct CrowdVertexGpu {
@@ -371,6 +422,8 @@ struct CrowdVertexGpu {
   uvec4 joints;   // x = j0 | j1 << 16, y = j2 | j3 << 16 (palette indices), z = RGBA8 base colour
 };
 VANTAGE_CHECK_LAYOUT(CrowdVertexGpu, 64);
+#define VANTAGE_CROWD_VERTEX_TEXELS 4
+VANTAGE_CHECK_TEXELS(CrowdVertexGpu, VANTAGE_CROWD_VERTEX_TEXELS);
 
 // Per draw bucket (archetype, LOD): where its mesh's vertices lie. Each level's vertices are
 // contiguous and its indices local to them, so compute skinning can walk a character's level.
@@ -391,6 +444,8 @@ struct CrowdSkinnedGpu {
   vec4 normal;    // xyz world
 };
 VANTAGE_CHECK_LAYOUT(CrowdSkinnedGpu, 32);
+#define VANTAGE_CROWD_SKINNED_TEXELS 2
+VANTAGE_CHECK_TEXELS(CrowdSkinnedGpu, VANTAGE_CROWD_SKINNED_TEXELS);
 
 struct CrowdCullPush {
   uint bucketCapacity;  // draw-list entries reserved per bucket (= instance count)

@@ -4,7 +4,7 @@
 #include "vantage/impostor_sprite.glsl"
 
 ImpostorQuadGpu impostorQuad(uint slot) {
-  const int t = int(slot) * 3;
+  const int t = int(slot) * VANTAGE_IMPOSTOR_QUAD_TEXELS;
   return ImpostorQuadGpu(texelFetch(quadTexels, t), texelFetch(quadTexels, t + 1), texelFetch(quadTexelsUint, t + 2));
 }
 

@@ -7,7 +7,7 @@ layout(set = 0, binding = 3) uniform usamplerBuffer stationTexels;
 layout(set = 0, binding = 22) uniform usamplerBuffer keyViewTexelsUint;
 
 KeyViewGpu keyViewAt(uint k) {
-  const int t = int(k) * 3;
+  const int t = int(k) * VANTAGE_KEY_VIEW_TEXELS;
   return KeyViewGpu(texelFetch(keyViewTexels, t), texelFetch(keyViewTexels, t + 1), texelFetch(keyViewTexelsUint, t + 2));
 }
 
