@@ -2,6 +2,7 @@
 // camera times the crest (characters whose local camera is at the crest key view) stands in
 // front of the global camera's look-at, at different places; characters that left the frustum
 // kept their local camera.
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -220,6 +221,87 @@ TEST_F(WaveScene, FarCharactersAt24PixelsHaveTheirMeshesSilhouette) {
         const double iou = double(both) / double(either);
         EXPECT_GE(iou, 0.75) << "archetype " << a << ", s " << s << ", side " << side;
         std::printf("archetype %u s %.2f side %.1f: IoU %.3f (%zu mesh pixels)\n", a, s, side, iou, meshPixels);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vantage
+
+namespace vantage {
+namespace {
+
+// The wave is there, measured from the poses: at four times along the demo path the visible
+// characters, binned by screen x, rise (their hips above the seated pose's, over the standing
+// crest's) to a band that peaks at 0.8 or more, while every bin more than two band widths from
+// the peak stays at 0.15 or less. The poses are the CPU reference's for the local cameras the GPU
+// mapped (held to the GPU's blended poses by the crowd tests).
+TEST_F(WaveScene, TheCrestReadsAsANarrowBandOnScreen) {
+  const Scene scene = test::loadWaveScene(10000);
+  const Crowd& crowd = scene.crowd;
+  render::CrowdRenderer renderer(*ctx_, crowd, render::kOffscreenColorFormat, render::kDepthFormat, 1);
+  const VkExtent2D extent{320, 180};
+  render::OffscreenTarget target(*ctx_, extent);
+  render::CrowdFrameSettings settings;
+  settings.lod = scene.lod;
+  std::vector<Evaluation> evals(crowd.archetypes.size());
+  std::vector<float> seatedHips(crowd.archetypes.size()), standingHips(crowd.archetypes.size());
+  std::vector<std::uint32_t> hips(crowd.archetypes.size());
+  for (std::size_t a = 0; a < crowd.archetypes.size(); ++a) {
+    const Archetype& arch = crowd.archetypes[a];
+    prepareEvaluation(*arch.character, evals[a]);
+    hips[a] = arch.character->findNode("hips");
+    ASSERT_NE(hips[a], kNoIndex);
+    auto hipsAt = [&](float s) {
+      evaluate(*arch.character, *arch.viewSpace, waveCamera(arch.waveSamples, s), arch.stencil, evals[a]);
+      return evals[a].pose.locals[hips[a]].translation.y;
+    };
+    seatedHips[a] = hipsAt(0.0f);
+    standingHips[a] = hipsAt(0.5f);
+    ASSERT_GT(standingHips[a] - seatedHips[a], 0.1f);
+  }
+  constexpr int kBins = 32;
+  for (const float t : {1.0f, 5.0f, 9.0f, 13.0f}) {
+    const GlobalCamera cam = scene.camera(t);
+    const render::CrowdReadback rb = test::renderCrowdFrame(*ctx_, renderer, target, cam, settings);
+    const glm::mat4 viewProj = cam.projection(float(extent.width) / float(extent.height)) * cam.view();
+    std::array<double, kBins> sum{};
+    std::array<int, kBins> count{};
+    for (std::uint32_t slot = 0; slot < rb.counters.visible.x; ++slot) {
+      const std::uint32_t index = rb.slots[slot].info.x;
+      const Instance& in = crowd.instances[index];
+      const glm::vec4 clip = viewProj * glm::vec4(in.position, 1.0f);
+      if (clip.w <= 0.0f || std::abs(clip.x / clip.w) >= 1.0f) continue;
+      const int bin = std::min(kBins - 1, int((clip.x / clip.w * 0.5f + 0.5f) * kBins));
+      const Archetype& arch = crowd.archetypes[in.archetype];
+      const gpu::InstanceStateGpu& st = rb.states[index];
+      const ViewCamera local{glm::vec3(st.lookAtTime), glm::vec3(st.directionDistance), st.directionDistance.w,
+                             st.lookAtTime.w};
+      evaluate(*arch.character, *arch.viewSpace, local, arch.stencil, evals[in.archetype]);
+      const float y = evals[in.archetype].pose.locals[hips[in.archetype]].translation.y;
+      sum[bin] += (y - seatedHips[in.archetype]) / (standingHips[in.archetype] - seatedHips[in.archetype]);
+      ++count[bin];
+    }
+    std::array<double, kBins> rise{};
+    int peak = 0;
+    for (int b = 0; b < kBins; ++b) {
+      rise[b] = count[b] ? sum[b] / count[b] : 0.0;
+      if (rise[b] > rise[peak]) peak = b;
+    }
+    // The band: the bins around the peak at half its rise or more.
+    int lo = peak, hi = peak;
+    while (lo > 0 && rise[lo - 1] >= 0.5 * rise[peak]) --lo;
+    while (hi + 1 < kBins && rise[hi + 1] >= 0.5 * rise[peak]) ++hi;
+    const int width = hi - lo + 1;
+    std::printf("t %.0f: peak %.2f at bin %d, band %d bins:", t, rise[peak], peak, width);
+    for (int b = 0; b < kBins; ++b) std::printf(" %.2f", rise[b]);
+    std::printf("\n");
+    EXPECT_GE(rise[peak], 0.8) << "t " << t;
+    EXPECT_LE(width, kBins / 3) << "t " << t << ": the band is not narrow";
+    for (int b = 0; b < kBins; ++b) {
+      if (count[b] > 0 && (b < lo - 2 * width || b > hi + 2 * width)) {
+        EXPECT_LE(rise[b], 0.15) << "t " << t << ", bin " << b << " (" << count[b] << " characters)";
       }
     }
   }
