@@ -118,9 +118,9 @@ ImpostorAtlas buildImpostorAtlas(gpu::Context& ctx, const Crowd& crowd, const Im
   const std::uint32_t width = tileSize * atlas.columns, height = tileSize * std::max(atlas.rowCount, 1u);
   std::vector<std::uint8_t> pixels(std::size_t{width} * height * 4, 0);
 
-  // One tile per submission: a row's tiles drawn side by side in one pass (each with its own
-  // viewport, from its own slot or one slot with the character turned) took lavapipe longer (the
-  // wave scene's rows: 3.9-4.5 s, against 1.7 s one tile at a time).
+  // One tile per submission: a row's tiles in one submission took lavapipe longer, drawn side by
+  // side in one pass or in a pass each (the wave scene's rows: 3.9-4.5 s and 2.2 s, against 1.7 s
+  // one tile at a time: docs/PERFORMANCE.md).
   OffscreenTarget target(ctx, {tileSize, tileSize});
   Lighting light;
   for (std::size_t ai = 0; ai < crowd.archetypes.size(); ++ai) {
