@@ -240,10 +240,11 @@ PY
       fail "no swapchain recreation after resize" ;;
   view_scene_xvfb)
     # The crowd scene in a window on a virtual X server: frames in flight, a resize, the ImGui
-    # panel, a click on the stands that picks a character (Embree), validation on.
+    # panel with the global camera's path drawn, a click on the stands that picks a character
+    # (Embree), validation on.
     scene=$(dirname "$assets")/mexican_wave/scene.json
     xvfb-run -a -s "-screen 0 1024x768x24" "$vantage" view "$scene" --size 640x360 --frames 20 \
-      --resize-at 8 --click 400,150 --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null ||
+      --resize-at 8 --click 400,150 --global-path --validation --screenshot "$work/window.png" >"$out" 2>"$err" </dev/null ||
       fail "exit code $?"
     grep -qE 'presented 20 frames.* [1-9][0-9]* swapchain recreations' "$err" ||
       fail "no swapchain recreation after resize"
@@ -346,6 +347,7 @@ PY
     expect 2 '--camera does not apply to a glTF character' "" -- render "$fig" --camera 1,1,1 --out "$work/x.png"
     expect 2 '--clip does not apply to a view space' "" -- render "$demos/viewspaces/sphere_1a.json" --clip 0 --out "$work/x.png"
     expect 2 '--asset-root does not apply to a glTF character' "" -- view "$fig" --asset-root /
+    expect 2 '--global-path does not apply to a view space' "" -- view "$demos/viewspaces/sphere_1a.json" --global-path
     nothing_written ;;
   scene_time)
     # --time renders the scene at that time on its camera path.

@@ -340,7 +340,7 @@ int runView(int argc, char** argv) {
   auto args = parse(argc, argv, 2,
                     {"--clip", "--size", "--frames", "--device", "--resize-at", "--asset-root",
                      "--screenshot", "--click", "--orbit"},
-                    {"--validation"});
+                    {"--validation", "--global-path"});
   if (!args) return usageError("view", args.error().message);
   if (args->positional.size() != 1) return usageError("view", "expected one INPUT file");
   Size size{960, 720};
@@ -361,6 +361,7 @@ int runView(int argc, char** argv) {
     resizeAt = *v;
   }
   ViewerOptions vo;
+  vo.globalPath = args->has("--global-path");
   vo.maxFrames = maxFrames;
   vo.resizeAt = resizeAt;
   if (auto shot = args->get("--screenshot")) {
@@ -387,7 +388,8 @@ int runView(int argc, char** argv) {
   auto kind = documentKind(args->positional[0]);
   if (!kind) return inputError(kind.error());
   if (auto st = checkFlagsApply(*args, *kind, {{"--clip", {DocumentKind::kCharacter}},
-                                               {"--asset-root", {DocumentKind::kViewSpace, DocumentKind::kScene}}});
+                                               {"--asset-root", {DocumentKind::kViewSpace, DocumentKind::kScene}},
+                                               {"--global-path", {DocumentKind::kScene}}});
       !st)
     return usageError("view", st.error().message);
   if (*kind == DocumentKind::kScene) {

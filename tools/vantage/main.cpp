@@ -32,10 +32,11 @@ const CommandHelp kCommands[] = {
     {"validate", "  validate FILE        check a glTF file; prints a summary, exit 1 on errors\n"},
     {"view",
      "  view INPUT|VIEWSPACE.json|SCENE.json [--clip NAME|INDEX] [--size WxH]\n"
-     "       [--frames N [--screenshot F.png]] [--asset-root DIR]\n"
+     "       [--frames N [--screenshot F.png]] [--asset-root DIR] [--global-path]\n"
      "         open a window: play a character's clip; orbit a view space (drag: the pose and\n"
      "         stencil follow); or a crowd scene with controls (play, scrub, fly, r, weighting,\n"
-     "         LOD colours, shadows; click a character to see its view space)\n"},
+     "         LOD colours, shadows, the global camera's path and look-at: --global-path shows\n"
+     "         them from the start; click a character to see its view space)\n"},
     {"pose",
      "  pose VIEWSPACE.json --camera X,Y,Z [--look-at X,Y,Z] [--time T]\n"
      "       [--weights continuous|barycentric|inverse-distance] [-r N] [--json] [--asset-root DIR]\n"

@@ -112,6 +112,29 @@ void drawViewSpace(ImDrawList* dl, const Projector& project, const ViewSpace& vs
   dl->AddCircle(cam, 7.0f, IM_COL32(0, 0, 0, 255), 16, 1.5f);
 }
 
+// The global camera's path drawn in the scene (the paper's Fig. 12b): its positions over the whole
+// path, the camera now and the line to its look-at, the look-at ringed. Pieces behind the viewing
+// camera are left out.
+void drawGlobalPath(ImDrawList* dl, const Projector& project, const Scene& scene, float time) {
+  const float start = scene.cameraPath.startTime(), end = scene.cameraPath.endTime();
+  const int steps = std::clamp(int((end - start) * 20.0f), 2, 2000);
+  ImVec2 previous;
+  bool before = false;
+  for (int i = 0; i <= steps; ++i) {
+    ImVec2 p;
+    const bool seen = project(scene.camera(start + (end - start) * float(i) / float(steps)).position, &p);
+    if (seen && before) dl->AddLine(previous, p, IM_COL32(255, 120, 40, 220), 2.0f);
+    previous = p;
+    before = seen;
+  }
+  const GlobalCamera now = scene.camera(time);
+  ImVec2 eye, look;
+  const bool eyeSeen = project(now.position, &eye), lookSeen = project(now.lookAt, &look);
+  if (eyeSeen && lookSeen) dl->AddLine(eye, look, IM_COL32(255, 255, 255, 160), 1.0f);
+  if (lookSeen) dl->AddCircle(look, 8.0f, IM_COL32(255, 120, 40, 255), 24, 2.0f);
+  if (eyeSeen) dl->AddCircleFilled(eye, 6.0f, IM_COL32(255, 120, 40, 255));
+}
+
 // The controls shared by both viewers: r and the weighting mode for every archetype, LOD
 // colouring, shadows.
 struct ViewControls {
@@ -238,7 +261,7 @@ int runViewer(gpu::Context& gpu, GLFWwindow* window, const Crowd& crowd, const C
 int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const ViewerOptions& options) {
 
   ViewControls controls;
-  bool playing = true, fly = false;
+  bool playing = true, fly = false, globalPath = options.globalPath;
   float speed = 1.0f, time = scene.cameraPath.startTime(), flySpeed = 12.0f, lookDistance = 25.0f;
   glm::vec3 flyPosition{0.0f};
   float yaw = 0.0f, pitch = 0.0f;
@@ -321,10 +344,12 @@ int viewScene(gpu::Context& gpu, GLFWwindow* window, const Scene& scene, const V
       ImGui::SliderFloat("fly speed", &flySpeed, 1.0f, 60.0f, "%.0f m/s");
       ImGui::SliderFloat("look-at distance", &lookDistance, 2.0f, 150.0f, "%.0f m");
     }
+    ImGui::Checkbox("the global camera's path and look-at", &globalPath);
     ImGui::Separator();
     controls.widgets(scene.lighting.shadows);
     ImGui::Separator();
     const GlobalCamera cam = camera();
+    if (globalPath) drawGlobalPath(ImGui::GetBackgroundDrawList(), Projector(cam, extent), scene, time);
     if (picked) {
       const Instance& in = scene.crowd.instances[*picked];
       const Archetype& a = scene.crowd.archetypes[in.archetype];

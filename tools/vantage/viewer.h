@@ -24,6 +24,7 @@ struct ViewerOptions {
   std::uint32_t maxFrames = 0;  // 0: until the window closes
   std::uint32_t resizeAt = 0;   // test hook: shrink the window at this frame
   std::string screenshot;       // with maxFrames: the last frame as PNG
+  bool globalPath = false;      // scenes: draw the global camera's path and look-at from the start
   // Test hooks (scripted input): a click at this pixel on frame 2; orbit by this many degrees
   // per frame as if dragged (view spaces).
   std::optional<glm::vec2> click;
