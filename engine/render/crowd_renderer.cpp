@@ -16,13 +16,6 @@ CrowdTablesOptions tablesOptions(const CrowdRenderOptions& options) {
   return {options.impostors, options.skinning == CrowdSkinning::kCompute};
 }
 
-// Compute skinning's output: room for this many skinned vertices (0 with vertex-shader skinning).
-std::uint64_t skinnedTexels(std::uint64_t instances, const CrowdRenderOptions& options) {
-  if (options.skinning != CrowdSkinning::kCompute) return 0;
-  return 2 * std::uint64_t(options.maxSkinnedVertices ? options.maxSkinnedVertices
-                                                     : std::clamp<std::uint64_t>(instances * 48u, 65536u, 3000000u));
-}
-
 }  // namespace
 
 Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
@@ -57,7 +50,7 @@ Status CrowdRenderer::checkLimits(const gpu::Context& ctx, const Crowd& crowd,
   // the draw lists as texels of 8 (CrowdResources::texels).
   for (const auto& [what, texels] : {std::pair{"instance data", n * VANTAGE_INSTANCE_TEXELS},
                                      std::pair{"palettes", n * stride * 4}, std::pair{"draw lists", regions * n},
-                                     std::pair{"skinned vertices", skinnedTexels(n, options)}})
+                                     std::pair{"skinned vertices", 2 * std::uint64_t(skinnedVertexCapacity(std::uint32_t(n), options))}})
     if (texels > ctx.limits().maxTexelBufferElements)
       return Error{std::to_string(crowd.instances.size()) + " characters need " + std::to_string(texels) +
                    " texels of " + what + " in one texel buffer; " + ctx.info().name + " allows " +

@@ -16,13 +16,6 @@ constexpr VkBufferUsageFlags kIndirect = VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
 constexpr VkBufferUsageFlags kCopySrc = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
 constexpr VkBufferUsageFlags kCopyDst = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-// Compute skinning's output: room for this many skinned vertices (0 with vertex-shader skinning).
-std::uint32_t skinnedVertexCapacity(std::uint32_t instances, const CrowdRenderOptions& options) {
-  if (options.skinning != CrowdSkinning::kCompute) return 0;
-  return options.maxSkinnedVertices ? options.maxSkinnedVertices
-                                    : std::clamp<std::uint32_t>(instances * 48u, 65536u, 3000000u);
-}
-
 FarSpriteLimits farSpriteLimits(const gpu::Context& ctx, const CrowdRenderOptions& options) {
   FarSpriteLimits s;
   // Without large points (pointSizeRange [1, 1]) every impostor stays a quad.
@@ -39,6 +32,12 @@ FarSpriteLimits farSpriteLimits(const gpu::Context& ctx, const CrowdRenderOption
 }
 
 }  // namespace
+
+std::uint32_t skinnedVertexCapacity(std::uint32_t instances, const CrowdRenderOptions& options) {
+  if (options.skinning != CrowdSkinning::kCompute) return 0;
+  return options.maxSkinnedVertices ? options.maxSkinnedVertices
+                                    : std::clamp<std::uint32_t>(instances * 48u, 65536u, 3000000u);
+}
 
 gpu::Buffer CrowdResources::buffer(VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryDomain domain) {
   gpu::Buffer b(ctx_, bytes, usage, domain);

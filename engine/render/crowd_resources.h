@@ -27,6 +27,9 @@ struct FarSpriteLimits {
   bool pairs = false;             // neighbours drawn as one line (crowd_pair.comp)
 };
 
+// Compute skinning's output: room for this many skinned vertices (0 with vertex-shader skinning).
+std::uint32_t skinnedVertexCapacity(std::uint32_t instances, const CrowdRenderOptions& options);
+
 struct CrowdResources {
   CrowdResources(gpu::Context& ctx, const Crowd& crowd, const CrowdTables& tables,
                  const CrowdRenderOptions& options, std::uint32_t framesInFlight);
