@@ -74,13 +74,13 @@ NaiveCrowdBaseline::NaiveCrowdBaseline(const CrowdRenderer& renderer, std::uint3
                            VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, MemoryDomain::kUpload);
     drawLists_.emplace_back(ctx, VkDeviceSize{capacity} * sizeof(glm::uvec2), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                             MemoryDomain::kUpload);
-    texels_.push_back(gpu::createTexelView(dev, palettes_.back(), VK_FORMAT_R32G32B32A32_SFLOAT));
-    texels_.push_back(gpu::createTexelView(dev, drawLists_.back(), VK_FORMAT_R32G32_UINT));
+    paletteTexels_.push_back(gpu::createTexelView(dev, palettes_.back(), VK_FORMAT_R32G32B32A32_SFLOAT));
+    drawListTexels_.push_back(gpu::createTexelView(dev, drawLists_.back(), VK_FORMAT_R32G32_UINT));
     sets_.push_back(pool_.allocate(layout));
     gpu::DescriptorWriter w(sets_.back(), layout.desc());
     w.uniform(draw::Frame, r.frames[i]).texels(draw::vertexTexels, r.texels.vertices.get())
         .texels(draw::vertexTexelsUint, r.texels.verticesUint.get()).texels(draw::instanceTexels, r.texels.instances.get())
-        .texels(draw::drawListTexels, texels_.back().get()).texels(draw::paletteTexels, texels_[texels_.size() - 2].get());
+        .texels(draw::drawListTexels, drawListTexels_.back().get()).texels(draw::paletteTexels, paletteTexels_.back().get());
     if (renderer.shadows())  // the same fragment shader as the GPU path
       w.sampled(shaders::crowd_draw_shadowed::shadowMap, renderer.options().shadowSampler,
                 renderer.options().shadowMaps[i], VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);

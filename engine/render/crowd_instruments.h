@@ -48,7 +48,7 @@ class NaiveCrowdBaseline {
   const CrowdRenderer& renderer_;
   gpu::DescriptorPool pool_;
   std::vector<gpu::Buffer> palettes_, drawLists_;  // per frame in flight, host-written
-  std::vector<gpu::UniqueBufferView> texels_;      // their texel views
+  std::vector<gpu::UniqueBufferView> paletteTexels_, drawListTexels_;  // their texel views
   std::vector<VkDescriptorSet> sets_;
 };
 
